@@ -1,0 +1,180 @@
+#include "runtime/agent.h"
+
+#include <boost/asio/post.hpp>
+
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "protocol/codec.h"
+
+namespace vireo::runtime {
+
+using namespace vireo::protocol;
+using link::steady_now_ns;
+
+Agent::Agent(AgentOptions options, std::optional<Key> key)
+    : options_(std::move(options)),
+      key_(key),
+      signals_(io_, SIGINT, SIGTERM),
+      health_timer_(io_),
+      duration_timer_(io_),
+      health_rate_hz_(options_.health_rate_hz),
+      health_meter_("health", 1.0 / options_.health_rate_hz) {}
+
+Agent::~Agent() = default;
+
+void Agent::log(const std::string& line) const {
+  const double t = start_ns_ ? static_cast<double>(steady_now_ns() - start_ns_) / 1e9 : 0.0;
+  std::fprintf(stderr, "[%9.3f] %s\n", t, line.c_str());
+}
+
+int Agent::run() {
+  start_ns_ = steady_now_ns();
+  if (!options_.no_link) {
+    auto listen = transport::parse_endpoint(options_.listen);
+    if (!listen) {
+      log("vireo-agent: --listen: " + listen.error());
+      return 2;
+    }
+    link::LinkConfig config;
+    config.role = Role::agent;
+    config.vehicle_id = static_cast<std::uint16_t>(options_.vehicle_id);
+    config.key = *key_;
+    config.accept_new_peers = true;
+    for (const std::string& gs : options_.gs) {
+      auto e = transport::parse_endpoint(gs);
+      if (!e) {
+        log("vireo-agent: --gs: " + e.error());
+        return 2;
+      }
+      config.fixed_peers.push_back(e.value());
+    }
+    std::unique_ptr<transport::Transport> udp;
+    try {
+      udp = transport::make_udp(io_, listen.value());
+    } catch (const std::exception& e) {
+      log("vireo-agent: cannot listen on " + options_.listen + ": " + e.what());
+      return 1;
+    }
+    link_ = std::make_unique<link::Link>(io_, std::move(udp), config);
+    link_->on_event = [this](const std::string& line) { log(line); };
+    link_->on_command = [this](const link::Endpoint&, const Command& c) { return apply(c); };
+    link_->start();
+    const auto local = link_->local_endpoint();
+    log("listening on " + local.address().to_string() + ":" + std::to_string(local.port()) +
+        ", vehicle " + std::to_string(options_.vehicle_id) + ", session " +
+        std::to_string(link_->session_id()));
+  } else {
+    log("running without a link (--no-link)");
+  }
+
+  signals_.async_wait([this](const boost::system::error_code& error, int signal) {
+    if (error) return;
+    log(std::string("stopping on ") + (signal == SIGINT ? "SIGINT" : "SIGTERM"));
+    request_stop();
+  });
+  if (options_.duration_s > 0) {
+    duration_timer_.expires_after(std::chrono::microseconds(
+        static_cast<std::int64_t>(options_.duration_s * 1e6)));
+    duration_timer_.async_wait([this](const boost::system::error_code& error) {
+      if (error) return;
+      log("duration reached");
+      request_stop();
+    });
+  }
+  next_health_ns_ = steady_now_ns();
+  schedule_health();
+
+  // The I/O thread runs the io_context; this thread owns it and joins it on the way out.
+  std::thread io_thread([this] { io_.run(); });
+  io_thread.join();
+  if (link_) {
+    for (const auto& p : link_->peers()) {
+      const auto& c = p.stats.counters;
+      log(std::string("peer ") + to_string(p.role) + " " + p.endpoint.address().to_string() + ":" +
+          std::to_string(p.endpoint.port()) + ": received " + std::to_string(c.received) +
+          ", lost " + std::to_string(c.lost) + ", rejected " + std::to_string(c.rejected));
+    }
+    const auto u = link_->unknown_sources().counters;
+    log("unknown sources: rejected " + std::to_string(u.rejected));
+  }
+  log("stopped");
+  return 0;
+}
+
+void Agent::request_stop() {
+  boost::asio::post(io_, [this] {
+    health_timer_.cancel();
+    duration_timer_.cancel();
+    signals_.cancel();
+    if (link_) link_->stop();
+    io_.stop();
+  });
+}
+
+void Agent::schedule_health() {
+  // Absolute deadlines so the rate does not drift with the time spent sending.
+  next_health_ns_ += static_cast<std::int64_t>(1e9 / health_rate_hz_);
+  const std::int64_t wait = std::max<std::int64_t>(0, next_health_ns_ - steady_now_ns());
+  health_timer_.expires_after(std::chrono::nanoseconds(wait));
+  health_timer_.async_wait([this](const boost::system::error_code& error) {
+    if (error) return;
+    const std::int64_t start = steady_now_ns();
+    send_health();
+    health_meter_.mark(start, steady_now_ns() - start);
+    if (steady_now_ns() > next_health_ns_ + 1'000'000'000) next_health_ns_ = steady_now_ns();
+    schedule_health();
+  });
+}
+
+void Agent::send_health() {
+  const std::int64_t now = steady_now_ns();
+  // /proc is read once per second, not per message.
+  if (last_sample_ns_ < 0 || now - last_sample_ns_ >= 1'000'000'000) {
+    last_sample_ = sampler_.sample(now);
+    last_sample_ns_ = now;
+  }
+  if (!link_) return;
+  AgentHealth h;
+  h.uptime_ms = static_cast<std::uint64_t>((now - start_ns_) / 1'000'000);
+  h.cpu_load_pct = last_sample_.cpu_load_pct;
+  h.rss_bytes = last_sample_.rss_bytes;
+  h.health_rate_hz = static_cast<float>(health_rate_hz_);
+  h.commands_applied = commands_applied_;
+  h.loops.push_back(health_meter_.stat(now));
+  for (const auto& p : link_->peers()) {
+    if (!p.alive) continue;
+    h.link = p.stats.counters;
+    link_->send(p.endpoint, h);
+  }
+}
+
+std::string Agent::apply(const Command& c) {
+  switch (c.kind) {
+    case CommandKind::set_health_rate: {
+      auto body = decode_struct<SetHealthRate>(c.body);
+      if (!body) return "set_health_rate: malformed body";
+      const float rate = body->rate_hz;
+      if (!std::isfinite(rate) || rate < 1 || rate > 50) {
+        return "set_health_rate: rate_hz " + std::to_string(rate) + " outside 1..50";
+      }
+      health_rate_hz_ = rate;
+      health_meter_.set_period(1.0 / rate);
+      next_health_ns_ = steady_now_ns();
+      break;
+    }
+    case CommandKind::reset_link_stats:
+      if (!c.body.empty()) return "reset_link_stats: takes no body";
+      link_->reset_stats();
+      break;
+  }
+  ++commands_applied_;
+  log("applied command " + std::to_string(c.command_id) + " (" +
+      (c.kind == CommandKind::set_health_rate ? "set_health_rate" : "reset_link_stats") + ")");
+  return {};
+}
+
+}  // namespace vireo::runtime

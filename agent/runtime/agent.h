@@ -1,0 +1,55 @@
+/// @file
+/// The agent process: owns the io_context and its thread, the link, and the loops; stops cleanly
+/// on SIGINT/SIGTERM or after --duration.
+#pragma once
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+
+#include "link/link.h"
+#include "runtime/loop_meter.h"
+#include "runtime/options.h"
+#include "runtime/process_stats.h"
+
+namespace vireo::runtime {
+
+class Agent {
+ public:
+  /// `key` is required unless options.no_link.
+  Agent(AgentOptions options, std::optional<protocol::Key> key);
+  ~Agent();
+
+  /// Runs until a signal, the duration, or request_stop(). Returns the process exit code.
+  int run();
+  /// Thread-safe.
+  void request_stop();
+
+ private:
+  void schedule_health();
+  void send_health();
+  std::string apply(const protocol::Command& c);
+  void log(const std::string& line) const;
+
+  AgentOptions options_;
+  std::optional<protocol::Key> key_;
+  boost::asio::io_context io_;
+  boost::asio::signal_set signals_;
+  boost::asio::steady_timer health_timer_;
+  boost::asio::steady_timer duration_timer_;
+  std::unique_ptr<link::Link> link_;
+  std::int64_t start_ns_ = 0;
+  std::int64_t next_health_ns_ = 0;
+  double health_rate_hz_;
+  std::uint32_t commands_applied_ = 0;
+  LoopMeter health_meter_;
+  ProcessSampler sampler_;
+  ProcessSampler::Sample last_sample_;
+  std::int64_t last_sample_ns_ = -1;
+};
+
+}  // namespace vireo::runtime

@@ -1,0 +1,3 @@
+vireo_library(link
+  SOURCES link.cpp
+  DEPS vireo::protocol vireo::transport)

@@ -1,0 +1,3 @@
+vireo_library(protocol
+  SOURCES auth.cpp chunking.cpp codec.cpp commands.cpp frame.cpp replay.cpp stats.cpp
+  PRIVATE_DEPS OpenSSL::Crypto)

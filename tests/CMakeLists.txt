@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# vireo_test(NAME SOURCES ... DEPS ...): one gtest binary, its tests discovered by ctest.
+function(vireo_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE vireo_options GTest::gtest GTest::gtest_main ${ARG_DEPS})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+add_subdirectory(protocol)
+add_subdirectory(transport)
+add_subdirectory(link)
+add_subdirectory(agent)
+if(VIREO_BUILD_GROUNDSTATION)
+  add_subdirectory(groundstation)
+endif()
+add_subdirectory(bench)
+if(VIREO_FUZZ)
+  add_subdirectory(fuzz)
+endif()
