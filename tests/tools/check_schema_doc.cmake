@@ -1,0 +1,10 @@
+execute_process(COMMAND ${TOOL} schema OUTPUT_VARIABLE schema RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "vireo-link schema exited with ${rc}")
+endif()
+file(READ ${DOC} doc)
+string(FIND "${doc}" "${schema}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "${DOC} does not contain the output of 'vireo-link schema'; "
+                      "regenerate that section (see the top of the file)")
+endif()
