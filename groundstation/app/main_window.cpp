@@ -1,0 +1,258 @@
+#include "app/main_window.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QGuiApplication>
+#include <QInputDialog>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScreen>
+#include <QScrollArea>
+#include <QStatusBar>
+
+#include "app/connection_dialog.h"
+#include "app/event_log.h"
+#include "app/link_panel.h"
+#include "app/settings.h"
+#include "app/vehicle_view.h"
+#include "link/command_text.h"
+#include "link/link_worker.h"
+#include "protocol/codec.h"
+
+namespace vireo::gsapp {
+
+namespace {
+const QString kGeometryKey = QStringLiteral("window/geometry");
+const QString kStateKey = QStringLiteral("window/state");
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("Vireo ground station"));
+  worker_ = new gslink::LinkWorker(this);
+  vehicle_view_ = new VehicleView(this);
+  setCentralWidget(vehicle_view_);
+  buildDocks();
+  buildMenus();
+  status_label_ = new QLabel(tr("not connected"), this);
+  statusBar()->addPermanentWidget(status_label_);
+
+  connect(worker_, &gslink::LinkWorker::eventLine, this, &MainWindow::log);
+  connect(worker_, &gslink::LinkWorker::snapshotReady, this, &MainWindow::onSnapshot);
+  connect(worker_, &gslink::LinkWorker::healthReceived, this,
+          [this](const protocol::AgentHealth& h) {
+            last_health_rate_hz_ = h.health_rate_hz;
+            vehicle_view_->showHealth(h);
+            link_panel_->showAgentHealth(h);
+          });
+  connect(worker_, &gslink::LinkWorker::commandReport, this, &MainWindow::onCommandReport);
+  connect(worker_, &gslink::LinkWorker::linkFailed, this, [this](const QString& reason) {
+    link_panel_->showNotConnected();
+    status_label_->setText(reason);
+  });
+
+  // First start: fill a laptop screen (up to 1280 x 800); later starts restore the saved geometry.
+  if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+    const QRect available = screen->availableGeometry();
+    resize(available.size().boundedTo(QSize(1280, 800)));
+    move(available.topLeft());
+  } else {
+    resize(1200, 760);
+  }
+  default_state_ = saveState();
+  restoreLayout();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+  link_panel_ = new LinkPanel(this);
+  link_dock_ = new QDockWidget(tr("Link"), this);
+  link_dock_->setObjectName(QStringLiteral("linkDock"));
+  // Scrolls rather than forcing a window taller than a laptop screen.
+  auto* link_scroll = new QScrollArea(this);
+  link_scroll->setWidget(link_panel_);
+  link_scroll->setWidgetResizable(true);
+  link_scroll->setFrameShape(QFrame::NoFrame);
+  link_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  link_dock_->setWidget(link_scroll);
+  link_dock_->setMinimumWidth(link_panel_->minimumSizeHint().width() + 24);
+  // The link panel takes the whole left side; the event log sits under the vehicle view.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  addDockWidget(Qt::LeftDockWidgetArea, link_dock_);
+
+  event_log_ = new EventLog(this);
+  log_dock_ = new QDockWidget(tr("Event log"), this);
+  log_dock_->setObjectName(QStringLiteral("eventLogDock"));
+  log_dock_->setWidget(event_log_);
+  addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
+  resizeDocks({log_dock_}, {200}, Qt::Vertical);
+  resizeDocks({link_dock_}, {470}, Qt::Horizontal);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* link = menuBar()->addMenu(tr("&Link"));
+  QAction* connect_action =
+      link->addAction(tr("&Connect..."), this, [this] { openConnectionDialog(); });
+  connect_action->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+  link->addAction(tr("&Disconnect"), this, &MainWindow::disconnectFromAgent);
+  link->addSeparator();
+  link->addAction(tr("Set &health rate..."), this, &MainWindow::askHealthRate);
+  link->addAction(tr("Reset the &agent's link counters"), this, [this] {
+    log(QStringLiteral("> command reset_link_stats requested"));
+    worker_->sendCommand(protocol::CommandKind::reset_link_stats, {},
+                         QStringLiteral("reset_link_stats"));
+  });
+  link->addAction(tr("Reset &our link counters"), this, [this] {
+    worker_->resetStats();
+    log(QStringLiteral("our link counters reset"));
+  });
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(link_dock_->toggleViewAction());
+  view->addAction(log_dock_->toggleViewAction());
+  view->addSeparator();
+  view->addAction(tr("&Reset layout"), this, [this] { restoreState(default_state_); });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About"), this, [this] {
+    QMessageBox::about(this, tr("About Vireo ground station"),
+                       tr("<b>Vireo ground station</b> %1<br>Operator console for the Vireo "
+                          "vision system.")
+                           .arg(QApplication::applicationVersion()));
+  });
+}
+
+void MainWindow::restoreLayout() {
+  auto settings = open_settings();
+  const QByteArray geometry = settings->value(kGeometryKey).toByteArray();
+  if (!geometry.isEmpty()) restoreGeometry(geometry);
+  const QByteArray state = settings->value(kStateKey).toByteArray();
+  if (!state.isEmpty()) restoreState(state);
+}
+
+void MainWindow::saveLayout() {
+  auto settings = open_settings();
+  settings->setValue(kGeometryKey, saveGeometry());
+  settings->setValue(kStateKey, saveState());
+  settings->sync();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveLayout();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::log(const QString& line) {
+  event_log_->addLine(line);
+}
+
+void MainWindow::startup(const QString& agent, const QString& key_file) {
+  auto settings = open_settings();
+  ConnectionSettings remembered = load_connection(*settings);
+  const bool given = !agent.isEmpty() || !key_file.isEmpty();
+  const QString use_agent = agent.isEmpty() ? remembered.agent : agent;
+  const QString use_key = key_file.isEmpty() ? remembered.key_file : key_file;
+  if (use_agent.isEmpty() || use_key.isEmpty()) {
+    openConnectionDialog();
+    return;
+  }
+  const QString error = connectToAgent(use_agent, use_key);
+  if (!error.isEmpty()) {
+    openConnectionDialog((given ? tr("Cannot connect: ") : tr("The last connection failed: ")) +
+                         error);
+  }
+}
+
+QString MainWindow::connectToAgent(const QString& agent, const QString& key_file) {
+  auto target = gslink::resolve_target(agent, key_file);
+  if (!target) {
+    log("cannot connect: " + target.error());
+    return target.error();
+  }
+  connectToTarget(target.value());
+  return {};
+}
+
+void MainWindow::connectToTarget(const gslink::LinkTarget& target) {
+  auto settings = open_settings();
+  save_connection(*settings, {target.agent_text, target.key_file});
+  vehicle_view_->clear();
+  link_panel_->showNotConnected();
+  worker_->connectTo(target);
+  setWindowTitle(tr("Vireo ground station - agent %1").arg(target.agent_text));
+  status_label_->setText(tr("agent %1").arg(target.agent_text));
+}
+
+void MainWindow::disconnectFromAgent() {
+  worker_->disconnectFromAgent();
+  link_panel_->showNotConnected();
+  vehicle_view_->clear();
+  setWindowTitle(tr("Vireo ground station"));
+  status_label_->setText(tr("not connected"));
+}
+
+void MainWindow::openConnectionDialog(const QString& error) {
+  if (dialog_) {
+    dialog_->setError(error);
+    dialog_->raise();
+    dialog_->activateWindow();
+    return;
+  }
+  auto settings = open_settings();
+  const ConnectionSettings remembered = load_connection(*settings);
+  dialog_ = new ConnectionDialog(remembered.agent, remembered.key_file, this);
+  dialog_->setAttribute(Qt::WA_DeleteOnClose);
+  dialog_->setError(error);
+  connect(dialog_, &QDialog::accepted, this, [this] {
+    if (dialog_ && dialog_->target()) connectToTarget(*dialog_->target());
+  });
+  connect(dialog_, &QObject::destroyed, this, [this] { dialog_ = nullptr; });
+  dialog_->open();
+}
+
+void MainWindow::askHealthRate() {
+  bool ok = false;
+  // The agent decides what it accepts (1..50 Hz today); out-of-range values come back rejected.
+  const double rate = QInputDialog::getDouble(this, tr("Set health rate"),
+                                              tr("AgentHealth rate, Hz (the agent takes 1..50):"),
+                                              last_health_rate_hz_, 0, 1000, 1, &ok);
+  if (ok) requestHealthRate(rate);
+}
+
+void MainWindow::requestHealthRate(double rate_hz) {
+  const QString description =
+      QStringLiteral("set_health_rate %1 Hz").arg(QString::number(rate_hz, 'g', 4));
+  log("> command " + description + " requested");
+  protocol::SetHealthRate body;
+  body.rate_hz = static_cast<float>(rate_hz);
+  worker_->sendCommand(protocol::CommandKind::set_health_rate, protocol::encode_struct(body),
+                       description);
+}
+
+void MainWindow::onSnapshot(const gslink::LinkSnapshot& s) {
+  link_panel_->showSnapshot(s);
+  const float rtt = s.agent.stats.counters.rtt_ms;
+  status_label_->setText(
+      tr("agent %1 | %2 | local UDP port %3 | RTT %4")
+          .arg(s.agent_text, state_name(link_panel_->state()))
+          .arg(s.local_port)
+          .arg(rtt < 0 ? QStringLiteral("-") : QString::number(rtt, 'f', 1) + " ms"));
+}
+
+void MainWindow::onCommandReport(const gslink::CommandReport& report) {
+  last_report_ = report;
+  using Status = gslink::CommandReport::Status;
+  // "> " for what we sent (or could not), "< " for what the agent answered.
+  const bool outgoing = report.status == Status::sent || report.status == Status::not_sent;
+  log((outgoing ? "> " : "< ") + gslink::describe(report));
+}
+
+}  // namespace vireo::gsapp

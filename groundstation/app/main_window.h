@@ -1,0 +1,83 @@
+/// @file
+/// The ground station's main window: the "Vehicle" view in the centre, the "Link" panel and the
+/// "Event log" as docks (layout and geometry saved on close, restored on start), and the Link
+/// menu (connect, disconnect, commands).
+#pragma once
+
+#include <QByteArray>
+#include <QMainWindow>
+#include <QString>
+
+#include "link/command_report.h"
+#include "link/link_snapshot.h"
+#include "link/link_target.h"
+
+class QCloseEvent;
+class QDockWidget;
+class QLabel;
+
+namespace vireo::gslink {
+class LinkWorker;
+}
+
+namespace vireo::gsapp {
+
+class ConnectionDialog;
+class EventLog;
+class LinkPanel;
+class VehicleView;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// At start: connects to `agent` with `key_file` where given, else to the remembered
+  /// connection; opens the connection dialog when neither is complete or the remembered one fails.
+  void startup(const QString& agent, const QString& key_file);
+  /// Validates and (re)connects; remembers the connection when it is valid. Returns "" or the
+  /// reason it is not valid (also logged).
+  QString connectToAgent(const QString& agent, const QString& key_file);
+  void connectToTarget(const gslink::LinkTarget& target);
+  void disconnectFromAgent();
+  /// Link > Connect...: non-modal-blocking (open(), not exec()), prefilled with the remembered
+  /// connection and showing `error` if given.
+  void openConnectionDialog(const QString& error = {});
+  /// Sends CommandKind::set_health_rate; the request and, later, the agent's ack are logged.
+  void requestHealthRate(double rate_hz);
+
+  LinkPanel* linkPanel() const { return link_panel_; }
+  EventLog* eventLog() const { return event_log_; }
+  VehicleView* vehicleView() const { return vehicle_view_; }
+  gslink::LinkWorker* linkWorker() const { return worker_; }
+  /// The last command report received (for tests and the status bar).
+  const gslink::CommandReport& lastCommandReport() const { return last_report_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildDocks();
+  void buildMenus();
+  void restoreLayout();
+  void saveLayout();
+  void askHealthRate();
+  void onSnapshot(const gslink::LinkSnapshot& snapshot);
+  void onCommandReport(const gslink::CommandReport& report);
+  void log(const QString& line);
+
+  gslink::LinkWorker* worker_ = nullptr;
+  VehicleView* vehicle_view_ = nullptr;
+  LinkPanel* link_panel_ = nullptr;
+  EventLog* event_log_ = nullptr;
+  QDockWidget* link_dock_ = nullptr;
+  QDockWidget* log_dock_ = nullptr;
+  QLabel* status_label_ = nullptr;
+  ConnectionDialog* dialog_ = nullptr;
+  QByteArray default_state_;
+  float last_health_rate_hz_ = 10;
+  gslink::CommandReport last_report_;
+};
+
+}  // namespace vireo::gsapp

@@ -1,0 +1,61 @@
+#include "app/options.h"
+
+#include <CLI/CLI.hpp>
+
+#include "protocol/auth.h"
+#include "transport/transport.h"
+
+namespace vireo::gsapp {
+
+OptionsOutcome parse_groundstation_options(int argc, const char* const* argv,
+                                           const std::string& version) {
+  GroundStationOptions o;
+  CLI::App app{
+      "vireo-groundstation: the Vireo operator console.\n"
+      "With --agent and --key it connects at start; otherwise it uses the last connection\n"
+      "(remembered) or opens Link > Connect..."};
+  app.set_version_flag("--version", "vireo-groundstation " + version);
+  app.add_option("--agent", o.agent, "the agent's UDP address, HOST:PORT (vireo-agent --listen)");
+  app.add_option("--key", o.key_file, "pre-shared key file (64 hex characters, mode 0600)");
+
+  OptionsOutcome out;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    out.text = app.help();
+    return out;
+  } catch (const CLI::CallForVersion&) {
+    out.text = "vireo-groundstation " + version + "\n";
+    return out;
+  } catch (const CLI::ParseError& e) {
+    out.exit_code = 2;
+    out.text = std::string("vireo-groundstation: ") + e.what() + " (see --help)\n";
+    return out;
+  }
+  if (!o.agent.empty()) {
+    auto agent = transport::parse_endpoint(o.agent);
+    if (!agent) {
+      out.exit_code = 2;
+      out.text = "vireo-groundstation: --agent: " + agent.error() + "\n";
+      return out;
+    }
+    if (agent->port() == 0) {
+      out.exit_code = 2;
+      out.text = "vireo-groundstation: --agent: address '" + o.agent +
+                 "': port 0 is not an agent's port\n";
+      return out;
+    }
+  }
+  if (!o.key_file.empty()) {
+    auto key = protocol::load_key_file(o.key_file);
+    if (!key) {
+      out.exit_code = 2;
+      out.text = "vireo-groundstation: --key: " + key.error() + "\n";
+      return out;
+    }
+  }
+  out.options = o;
+  return out;
+}
+
+}  // namespace vireo::gsapp

@@ -1,0 +1,28 @@
+/// @file
+/// The ground station's command line: vireo-groundstation [--agent HOST:PORT] [--key FILE].
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace vireo::gsapp {
+
+struct GroundStationOptions {
+  std::string agent;     ///< "" = not given
+  std::string key_file;  ///< "" = not given
+};
+
+/// What parsing decided: run with options, or exit now with a code and text (help, version, or a
+/// one-line error).
+struct OptionsOutcome {
+  std::optional<GroundStationOptions> options;
+  int exit_code = 0;
+  std::string text;
+};
+
+/// Parses and validates: a given --agent must parse as HOST:PORT and a given --key must load, so
+/// a bad value exits with one clear line before any window opens. Needs no display.
+OptionsOutcome parse_groundstation_options(int argc, const char* const* argv,
+                                           const std::string& version);
+
+}  // namespace vireo::gsapp

@@ -1,0 +1,3 @@
+vireo_library(gslink
+  SOURCES command_text.cpp link_target.cpp link_worker.cpp metatypes.cpp
+  DEPS vireo::link Qt6::Core)

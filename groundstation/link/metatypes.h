@@ -1,0 +1,20 @@
+/// @file
+/// Metatype declarations for the values LinkWorker passes through queued signals.
+#pragma once
+
+#include <QMetaType>
+
+#include "link/command_report.h"
+#include "link/link_snapshot.h"
+#include "protocol/schema.h"
+
+Q_DECLARE_METATYPE(vireo::gslink::LinkSnapshot)
+Q_DECLARE_METATYPE(vireo::gslink::CommandReport)
+Q_DECLARE_METATYPE(vireo::protocol::AgentHealth)
+
+namespace vireo::gslink {
+
+/// Registers the types above with Qt's meta-object system. Idempotent; LinkWorker calls it.
+void register_link_metatypes();
+
+}  // namespace vireo::gslink

@@ -1,0 +1,38 @@
+// vireo-groundstation: parses the command line (no display needed for --help, --version or a bad
+// argument) and hands over to gsapp::MainWindow.
+#include <QApplication>
+#include <QTimer>
+#include <QtGlobal>
+
+#include <cstdio>
+
+#include "app/main_window.h"
+#include "app/options.h"
+
+int main(int argc, char** argv) {
+  using namespace vireo;
+  const auto parsed = gsapp::parse_groundstation_options(argc, argv, VIREO_VERSION);
+  if (!parsed.options) {
+    std::fputs(parsed.text.c_str(), parsed.exit_code ? stderr : stdout);
+    return parsed.exit_code;
+  }
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
+    std::fputs(
+        "vireo-groundstation: no display (DISPLAY/WAYLAND_DISPLAY unset); run it under "
+        "xvfb-run, or with QT_QPA_PLATFORM=offscreen\n",
+        stderr);
+    return 1;
+  }
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("Vireo"));
+  QApplication::setApplicationName(QStringLiteral("groundstation"));
+  QApplication::setApplicationVersion(QStringLiteral(VIREO_VERSION));
+
+  gsapp::MainWindow window;
+  window.show();
+  const QString agent = QString::fromStdString(parsed.options->agent);
+  const QString key = QString::fromStdString(parsed.options->key_file);
+  QTimer::singleShot(0, &window, [&window, agent, key] { window.startup(agent, key); });
+  return app.exec();
+}
