@@ -24,6 +24,8 @@ namespace {
 
 constexpr auto kTick = std::chrono::milliseconds(50);
 constexpr std::int64_t kMaxPlausibleRttNs = 10'000'000'000;
+constexpr std::size_t kMaxForgottenPeers = 256;
+constexpr std::size_t kMaxSessionLedgers = 32;
 
 std::int64_t ns(std::chrono::milliseconds ms) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(ms).count();
@@ -65,10 +67,10 @@ struct Link::Peer {
   std::int64_t echo_received_ns = 0;
   std::uint32_t heartbeats_heard = 0;
   ReplayWindow window;
+  std::uint64_t missing_at_reset = 0;  ///< window.missing() when the stats were last zeroed
   LinkStats stats;
   Reassembler reassembler;
   CommandSender sender;
-  CommandLedger ledger;
 
   explicit Peer(RetryPolicy retry) : sender(retry) {}
 };
@@ -84,13 +86,15 @@ Link::Link(boost::asio::io_context& io, std::unique_ptr<transport::Transport> tr
   for (const Endpoint& e : config_.fixed_peers) add_peer(e, true);
 }
 
-Link::~Link() { stop(); }
+Link::~Link() {
+  *alive_ = false;
+  stop();
+}
 
 void Link::start() {
   running_ = true;
-  transport_->start([this](std::span<const std::uint8_t> d, const Endpoint& from) {
-    receive(d, from);
-  });
+  transport_->start(
+      [this](std::span<const std::uint8_t> d, const Endpoint& from) { receive(d, from); });
   tick();
 }
 
@@ -110,7 +114,32 @@ Link::Peer& Link::add_peer(const Endpoint& e, bool fixed) {
   auto p = std::make_unique<Peer>(config_.command_retry);
   p->endpoint = e;
   p->fixed = fixed;
+  if (auto it = forgotten_tx_seq_.find(e); it != forgotten_tx_seq_.end()) {
+    p->tx_seq = it->second;
+    forgotten_tx_seq_.erase(it);
+  }
   return *(peers_[e] = std::move(p));
+}
+
+void Link::forget_peer(std::map<Endpoint, std::unique_ptr<Peer>>::iterator it) {
+  if (forgotten_tx_seq_.size() >= kMaxForgottenPeers)
+    forgotten_tx_seq_.erase(forgotten_tx_seq_.begin());
+  forgotten_tx_seq_[it->first] = it->second->tx_seq;
+  peers_.erase(it);
+}
+
+CommandLedger& Link::ledger_for(std::uint32_t sender_session, std::int64_t now) {
+  auto it = ledgers_.find(sender_session);
+  if (it == ledgers_.end()) {
+    if (ledgers_.size() >= kMaxSessionLedgers) {
+      ledgers_.erase(std::min_element(ledgers_.begin(), ledgers_.end(), [](auto& a, auto& b) {
+        return a.second.last_used_ns < b.second.last_used_ns;
+      }));
+    }
+    it = ledgers_.emplace(sender_session, SessionLedger{}).first;
+  }
+  it->second.last_used_ns = now;
+  return it->second.ledger;
 }
 
 void Link::event(const std::string& line) {
@@ -169,13 +198,14 @@ void Link::receive(std::span<const std::uint8_t> datagram, const Endpoint& from)
     for (const CommandOutcome& o : p->sender.abandon("the agent restarted before acking")) {
       if (on_command_outcome) on_command_outcome(o);
     }
-    p->ledger.clear();
     p->reassembler = Reassembler{};
     p->confirmed = false;
     p->heartbeats_heard = 0;
+    p->missing_at_reset = 0;  // the window starts counting afresh
   }
   p->stats.on_accepted(h.type, verdict, datagram.size(), now);
-  p->stats.set_missing(p->window.missing());
+  const std::uint64_t missing = p->window.missing();
+  p->stats.set_missing(missing > p->missing_at_reset ? missing - p->missing_at_reset : 0);
   p->heard = true;
   p->last_heard_ns = now;
   p->role = h.sender;
@@ -205,9 +235,10 @@ void Link::handle(Peer& p, const Opened& opened, const Message& m, std::int64_t 
                                 ", this agent runs session " + std::to_string(session_id_)});
       return;
     }
-    const CommandAck ack = p.ledger.handle(*c, [&](const Command& cmd) {
-      return on_command ? on_command(p.endpoint, cmd) : std::string("agent takes no commands");
-    });
+    const CommandAck ack =
+        ledger_for(opened.header.session_id, now).handle(*c, [&](const Command& cmd) {
+          return on_command ? on_command(p.endpoint, cmd) : std::string("agent takes no commands");
+        });
     send_to(p, ack);
     return;
   }
@@ -218,7 +249,8 @@ void Link::handle(Peer& p, const Opened& opened, const Message& m, std::int64_t 
     return;
   }
   if (const auto* chunk = std::get_if<Chunk>(&m)) {
-    if (auto t = p.reassembler.add(*chunk, now); t && on_transfer) on_transfer(p.endpoint, std::move(*t));
+    if (auto t = p.reassembler.add(*chunk, now); t && on_transfer)
+      on_transfer(p.endpoint, std::move(*t));
     return;
   }
   if (on_message) on_message({p.endpoint, opened.header, m});
@@ -286,7 +318,8 @@ void Link::tick() {
     if (!p.fixed && p.heard && silent > ns(config_.peer_forget)) {
       event(who + " forgotten after " + std::to_string(config_.peer_forget.count() / 1000) +
             " s of silence");
-      it = peers_.erase(it);
+      auto gone = it++;
+      forget_peer(gone);
       continue;
     }
     for (Command& c : p.sender.due(now)) {
@@ -312,8 +345,9 @@ void Link::tick() {
     }
   }
   timer_.expires_after(kTick);
-  timer_.async_wait([this](const boost::system::error_code& error) {
-    if (!error) tick();
+  // A tick already queued when the Link is destroyed must not run.
+  timer_.async_wait([this, alive = alive_](const boost::system::error_code& error) {
+    if (!error && *alive) tick();
   });
 }
 
@@ -338,10 +372,15 @@ std::vector<PeerStatus> Link::peers() const {
 }
 
 void Link::reset_stats() {
-  for (auto& [e, p] : peers_) p->stats = LinkStats{};
+  for (auto& [e, p] : peers_) {
+    p->stats = LinkStats{};
+    p->missing_at_reset = p->window.missing();
+  }
   unknown_ = LinkStats{};
 }
 
-LinkStats::Snapshot Link::unknown_sources() const { return unknown_.snapshot(steady_now_ns()); }
+LinkStats::Snapshot Link::unknown_sources() const {
+  return unknown_.snapshot(steady_now_ns());
+}
 
 }  // namespace vireo::link

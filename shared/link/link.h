@@ -52,9 +52,9 @@ struct LinkConfig {
 /// What one end knows of one remote end.
 struct PeerStatus {
   Endpoint endpoint;
-  bool heard = false;        ///< an authenticated datagram arrived at some point
-  bool alive = false;        ///< heard within peer_timeout
-  bool confirmed = false;    ///< its heartbeats carry our session id: it hears us too
+  bool heard = false;      ///< an authenticated datagram arrived at some point
+  bool alive = false;      ///< heard within peer_timeout
+  bool confirmed = false;  ///< its heartbeats carry our session id: it hears us too
   protocol::Role role = protocol::Role::agent;
   std::uint16_t vehicle_id = 0;
   std::uint32_t session_id = 0;
@@ -122,6 +122,8 @@ class Link {
   void tick();
   Peer* find(const Endpoint& e);
   Peer& add_peer(const Endpoint& e, bool fixed);
+  void forget_peer(std::map<Endpoint, std::unique_ptr<Peer>>::iterator it);
+  protocol::CommandLedger& ledger_for(std::uint32_t sender_session, std::int64_t now_ns);
   void event(const std::string& text);
 
   boost::asio::io_context& io_;
@@ -130,12 +132,23 @@ class Link {
   protocol::Authenticator auth_;
   std::uint32_t session_id_;
   std::map<Endpoint, std::unique_ptr<Peer>> peers_;
+  /// Our last sequence number to peers we forgot: a peer that comes back must see them go on,
+  /// or its replay window (which never forgot us) drops everything we send as replayed.
+  std::map<Endpoint, std::uint32_t> forgotten_tx_seq_;
+  /// At-most-once state per sender session, not per address: a command replayed from another
+  /// address, or after its sender was forgotten, finds its id here.
+  struct SessionLedger {
+    protocol::CommandLedger ledger{1024};
+    std::int64_t last_used_ns = 0;
+  };
+  std::map<std::uint32_t, SessionLedger> ledgers_;
   protocol::LinkStats unknown_;
   boost::asio::steady_timer timer_;
   std::int64_t next_heartbeat_ns_ = 0;
   std::uint32_t next_transfer_id_ = 1;
   std::vector<std::uint8_t> out_, scratch_;
   bool running_ = false;
+  std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
 };
 
 /// Nanoseconds of the steady clock (local timing) and of the system clock (header send times).

@@ -8,10 +8,10 @@
 #include <openssl/evp.h>
 #include <openssl/rand.h>
 
+#include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 namespace vireo::protocol {
 namespace {
@@ -36,8 +36,10 @@ std::string to_hex(const Key& key) {
 }  // namespace
 
 Result<Key, std::string> parse_key_hex(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+    text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    text.remove_suffix(1);
   if (text.size() != 2 * kKeyBytes) {
     return "expected " + std::to_string(2 * kKeyBytes) + " hex characters (" +
            std::to_string(kKeyBytes) + " bytes), found " + std::to_string(text.size());
@@ -64,11 +66,32 @@ Result<Key, std::string> load_key_file(const std::filesystem::path& path) {
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
     return name + ": readable by others (mode " + mode + "); run chmod 600 on it";
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return name + ": cannot be read: " + std::strerror(errno);
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto key = parse_key_hex(text.str());
+  // A key file is 64 hex characters and perhaps some whitespace; read a little more than that so
+  // the length error can say how long it is, but never a whole large file someone pointed us at.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return name + ": cannot be read: " + std::strerror(errno);
+  constexpr std::size_t kMaxKeyFileBytes = 4096;
+  std::string text(kMaxKeyFileBytes + 1, '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string error = std::strerror(errno);
+      ::close(fd);
+      return name + ": cannot be read: " + error;
+    }
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  if (got > kMaxKeyFileBytes) {
+    return name + ": too long for a key file (expected " + std::to_string(2 * kKeyBytes) +
+           " hex characters)";
+  }
+  text.resize(got);
+  auto key = parse_key_hex(text);
+  OPENSSL_cleanse(text.data(), text.size());
   if (!key) return name + ": " + key.error();
   return key;
 }
@@ -84,7 +107,11 @@ Result<Key, std::string> generate_key_file(const std::filesystem::path& path) {
   const std::string text = to_hex(key) + "\n";
   const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
   const bool closed = ::close(fd) == 0;
-  if (!written || !closed) return name + ": write failed: " + std::strerror(errno);
+  if (!written || !closed) {
+    const std::string error = std::strerror(errno);
+    ::unlink(path.c_str());  // leave no half-written key behind to be loaded later
+    return name + ": write failed: " + error;
+  }
   return key;
 }
 

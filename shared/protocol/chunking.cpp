@@ -42,14 +42,14 @@ std::optional<Transfer> Reassembler::add(const Chunk& c, std::int64_t now_ns) {
   expire(now_ns);
   const std::size_t count = expected_count(c.total_bytes);
   const std::size_t begin = std::size_t{c.index} * kMaxChunkDataBytes;
-  const bool consistent = c.count == count && count <= kMaxChunksPerTransfer && c.index < count &&
-                          c.data.size() == std::min<std::size_t>(kMaxChunkDataBytes,
-                                                                 c.total_bytes - begin);
+  const bool consistent =
+      c.count == count && count <= kMaxChunksPerTransfer && c.index < count &&
+      c.data.size() == std::min<std::size_t>(kMaxChunkDataBytes, c.total_bytes - begin);
   if (!consistent || c.total_bytes > limits_.max_bytes_in_flight) {
     ++stats_.rejected;
     return std::nullopt;
   }
-  if (last_completed_ && *last_completed_ == c.transfer_id) {
+  if (recently_completed(c.transfer_id)) {
     ++stats_.duplicate_chunks;  // a late copy of a set already delivered
     return std::nullopt;
   }
@@ -87,9 +87,16 @@ std::optional<Transfer> Reassembler::add(const Chunk& c, std::int64_t now_ns) {
 
   Transfer t{c.transfer_id, p.content, std::move(p.data)};
   drop(it);
-  last_completed_ = c.transfer_id;
+  recent_completed_[recent_next_] = c.transfer_id;
+  recent_next_ = (recent_next_ + 1) % kRecentCompleted;
+  recent_count_ = std::min(recent_count_ + 1, kRecentCompleted);
   ++stats_.completed;
   return t;
+}
+
+bool Reassembler::recently_completed(std::uint32_t id) const {
+  return std::find(recent_completed_.begin(), recent_completed_.begin() + recent_count_, id) !=
+         recent_completed_.begin() + recent_count_;
 }
 
 void Reassembler::expire(std::int64_t now_ns) {

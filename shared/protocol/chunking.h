@@ -3,6 +3,7 @@
 /// hard memory cap whatever arrives.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -71,7 +72,13 @@ class Reassembler {
   ReassemblyStats stats_;
   std::map<std::uint32_t, Pending> pending_;
   std::size_t bytes_in_flight_ = 0;
-  std::optional<std::uint32_t> last_completed_;
+  /// Ids of the last transfers delivered, so late copies of their chunks are not taken for a new
+  /// set (which a single-chunk transfer would complete, delivering it twice).
+  static constexpr std::size_t kRecentCompleted = 64;
+  std::array<std::uint32_t, kRecentCompleted> recent_completed_{};
+  std::size_t recent_count_ = 0;
+  std::size_t recent_next_ = 0;
+  bool recently_completed(std::uint32_t id) const;
 };
 
 }  // namespace vireo::protocol

@@ -21,8 +21,8 @@ std::vector<Command> CommandSender::due(std::int64_t now_ns) {
       continue;
     }
     if (p.attempts >= policy_.max_attempts) {
-      timed_out_.push_back({p.command.command_id, p.command.kind,
-                            CommandOutcome::Status::timed_out, "no ack", p.attempts});
+      timed_out_.push_back({p.command.command_id, p.command.kind, CommandOutcome::Status::timed_out,
+                            "no ack", p.attempts});
       it = pending_.erase(it);
       continue;
     }
@@ -73,6 +73,7 @@ CommandAck CommandLedger::handle(const Command& c,
   CommandAck ack{c.command_id, reason.empty() ? AckResult::applied : AckResult::rejected,
                  std::move(reason)};
   if (ack.result == AckResult::applied) ++applied_;
+  if (capacity_ == 0) return ack;
   if (order_.size() >= capacity_) {
     acks_.erase(order_.front());
     order_.pop_front();

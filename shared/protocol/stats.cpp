@@ -58,16 +58,20 @@ LinkStats::Snapshot LinkStats::snapshot(std::int64_t now_ns) const {
   c.rejected = rejected_;
   if (!marks_.empty()) {
     const Mark& m = marks_.front();
-    const double dl = static_cast<double>(lost() - m.lost);
+    // Late arrivals can fill gaps that were already counted when the mark was taken, so the
+    // loss since the mark can be negative: it is then none.
+    const double dl = lost() > m.lost ? static_cast<double>(lost() - m.lost) : 0.0;
     const double dr = static_cast<double>(received_ - m.received);
     c.loss_pct = dl + dr > 0 ? static_cast<float>(100.0 * dl / (dl + dr)) : 0.f;
   }
   c.rtt_ms = static_cast<float>(rtt_ms_);
-  c.since_heard_ms =
-      last_heard_ns_ < 0 ? -1.f : static_cast<float>(static_cast<double>(now_ns - last_heard_ns_) / 1e6);
+  c.since_heard_ms = last_heard_ns_ < 0
+                         ? -1.f
+                         : static_cast<float>(static_cast<double>(now_ns - last_heard_ns_) / 1e6);
   for (std::size_t i = 1; i < by_reason_.size(); ++i) {
-    if (by_reason_[i]) c.rejected_by_reason.push_back({static_cast<std::uint8_t>(i),
-                                                       static_cast<std::uint32_t>(by_reason_[i])});
+    if (by_reason_[i])
+      c.rejected_by_reason.push_back(
+          {static_cast<std::uint8_t>(i), static_cast<std::uint32_t>(by_reason_[i])});
   }
   double bytes = 0;
   for (const Event& e : recent_) {

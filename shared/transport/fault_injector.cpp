@@ -38,14 +38,15 @@ class FaultInjector final : public Transport {
     const int copies = chance(faults_.duplicate) ? 2 : 1;
     if (copies == 2) ++stats_.duplicated;
     if (!held_ && chance(faults_.reorder)) {
-      held_ = std::move(p);  // goes out right after the next datagram
+      held_ = std::move(p);  // goes out right after the next datagram, with all its copies
+      held_copies_ = copies;
       ++stats_.reordered;
       publish();
       return;
     }
     for (int i = 0; i < copies; ++i) deliver(p);
     if (held_) {
-      deliver(*held_);
+      for (int i = 0; i < held_copies_; ++i) deliver(*held_);
       held_.reset();
     }
     publish();
@@ -65,7 +66,8 @@ class FaultInjector final : public Transport {
 
   void deliver(const Packet& p) {
     double ms = faults_.delay_ms;
-    if (faults_.jitter_ms > 0) ms += std::uniform_real_distribution<double>(0, faults_.jitter_ms)(rng_);
+    if (faults_.jitter_ms > 0)
+      ms += std::uniform_real_distribution<double>(0, faults_.jitter_ms)(rng_);
     if (ms <= 0) {
       inner_->send(p.bytes, p.to);
       return;
@@ -86,6 +88,7 @@ class FaultInjector final : public Transport {
   Faults faults_;
   std::mt19937_64 rng_;
   std::optional<Packet> held_;
+  int held_copies_ = 0;
   FaultStats stats_;
   FaultStats* stats_out_;
   std::shared_ptr<bool> alive_;

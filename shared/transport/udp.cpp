@@ -15,7 +15,10 @@ class UdpTransport final : public Transport {
     socket_.bind(local);
     socket_.non_blocking(true);
   }
-  ~UdpTransport() override { close(); }
+  ~UdpTransport() override {
+    *alive_ = false;
+    close();
+  }
 
   void start(ReceiveHandler handler) override {
     handler_ = std::move(handler);
@@ -50,8 +53,11 @@ class UdpTransport final : public Transport {
   void receive() {
     socket_.async_receive_from(
         boost::asio::buffer(buffer_), from_,
-        [this](const boost::system::error_code& error, std::size_t n) {
-          if (error == boost::asio::error::operation_aborted || !socket_.is_open()) return;
+        // A completion queued before this transport was destroyed must not touch it.
+        [this, alive = alive_](const boost::system::error_code& error, std::size_t n) {
+          if (!*alive || error == boost::asio::error::operation_aborted || !socket_.is_open()) {
+            return;
+          }
           if (!error) {
             ++stats_.received;
             if (n >= buffer_.size()) {
@@ -71,6 +77,7 @@ class UdpTransport final : public Transport {
   // One byte more than the largest valid datagram, so an oversized one is recognised.
   std::array<std::uint8_t, 2048> buffer_{};
   TransportStats stats_;
+  std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
 };
 
 }  // namespace
