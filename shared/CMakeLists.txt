@@ -1,3 +1,4 @@
+add_subdirectory(geometry)
 add_subdirectory(protocol)
 add_subdirectory(transport)
 add_subdirectory(link)

@@ -10,6 +10,7 @@ function(vireo_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+add_subdirectory(geometry)
 add_subdirectory(protocol)
 add_subdirectory(transport)
 add_subdirectory(link)
