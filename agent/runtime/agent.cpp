@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "protocol/codec.h"
@@ -14,6 +15,22 @@ namespace vireo::runtime {
 
 using namespace vireo::protocol;
 using link::steady_now_ns;
+
+namespace {
+
+// " (bad_tag 12, too_short 3)", or "" when nothing was rejected.
+std::string by_reason(const LinkCounters& c) {
+  std::ostringstream out;
+  const char* separator = " (";
+  for (const ReasonCount& r : c.rejected_by_reason) {
+    out << separator << to_string(static_cast<DropReason>(r.reason)) << ' ' << r.count;
+    separator = ", ";
+  }
+  if (!c.rejected_by_reason.empty()) out << ')';
+  return out.str();
+}
+
+}  // namespace
 
 Agent::Agent(AgentOptions options, std::optional<Key> key)
     : options_(std::move(options)),
@@ -77,8 +94,8 @@ int Agent::run() {
     request_stop();
   });
   if (options_.duration_s > 0) {
-    duration_timer_.expires_after(std::chrono::microseconds(
-        static_cast<std::int64_t>(options_.duration_s * 1e6)));
+    duration_timer_.expires_after(
+        std::chrono::microseconds(static_cast<std::int64_t>(options_.duration_s * 1e6)));
     duration_timer_.async_wait([this](const boost::system::error_code& error) {
       if (error) return;
       log("duration reached");
@@ -92,14 +109,22 @@ int Agent::run() {
   std::thread io_thread([this] { io_.run(); });
   io_thread.join();
   if (link_) {
+    // What the link saw, for the operator and for scripts: every datagram that reached the
+    // socket is in one of these lines.
     for (const auto& p : link_->peers()) {
       const auto& c = p.stats.counters;
       log(std::string("peer ") + to_string(p.role) + " " + p.endpoint.address().to_string() + ":" +
           std::to_string(p.endpoint.port()) + ": received " + std::to_string(c.received) +
-          ", lost " + std::to_string(c.lost) + ", rejected " + std::to_string(c.rejected));
+          ", lost " + std::to_string(c.lost) + ", duplicated " + std::to_string(c.duplicated) +
+          ", rejected " + std::to_string(c.rejected) + by_reason(c));
     }
     const auto u = link_->unknown_sources().counters;
-    log("unknown sources: rejected " + std::to_string(u.rejected));
+    log("unknown sources: rejected " + std::to_string(u.rejected) + ", duplicated " +
+        std::to_string(u.duplicated) + by_reason(u));
+    const auto t = link_->transport_stats();
+    log("socket: received " + std::to_string(t.received) + " datagrams (oversized " +
+        std::to_string(t.oversized) + "), sent " + std::to_string(t.sent) + " (failed " +
+        std::to_string(t.send_failed) + ")");
   }
   log("stopped");
   return 0;

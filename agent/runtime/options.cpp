@@ -2,9 +2,64 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cmath>
 #include <sstream>
 
+#include "transport/transport.h"
+
 namespace vireo::runtime {
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// CLI11's Range accepts "nan" (every comparison with NaN is false) and prints bounds as
+// 1.000000; these say what is wrong in the user's terms and reject non-finite values.
+CLI::Validator finite_in(double lo, double hi) {
+  const std::string range = number_text(lo) + ".." + number_text(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        double v = 0;
+        const char* end = text.data() + text.size();
+        const auto [p, ec] = std::from_chars(text.data(), end, v);
+        if (ec != std::errc{} || p != end || !std::isfinite(v)) {
+          return "'" + text + "' is not a number";
+        }
+        if (v < lo || v > hi) return "'" + text + "' is outside " + range;
+        return {};
+      },
+      range);
+}
+
+CLI::Validator integer_in(long lo, long hi) {
+  const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        long v = 0;
+        const char* end = text.data() + text.size();
+        const auto [p, ec] = std::from_chars(text.data(), end, v);
+        if (ec != std::errc{} || p != end) return "'" + text + "' is not an integer";
+        if (v < lo || v > hi) return "'" + text + "' is outside " + range;
+        return {};
+      },
+      range);
+}
+
+// HOST:PORT, checked when the command line is read rather than after the key file is loaded.
+CLI::Validator endpoint() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        auto e = transport::parse_endpoint(text);
+        return e ? std::string() : e.error();
+      },
+      "HOST:PORT");
+}
+
+}  // namespace
 
 ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::string& version) {
   AgentOptions o;
@@ -12,17 +67,19 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
   CLI::App app{"vireo-agent: the onboard vision and control agent of Vireo"};
   app.set_version_flag("--version", "vireo-agent " + version);
   app.add_option("--listen", o.listen, "UDP address to listen on, HOST:PORT")
+      ->check(endpoint())
       ->capture_default_str();
-  app.add_option("--gs", o.gs, "ground station to send to before it is heard, HOST:PORT");
+  app.add_option("--gs", o.gs, "ground station to send to before it is heard, HOST:PORT")
+      ->check(endpoint());
   app.add_option("--key", o.key_file, "pre-shared key file (64 hex characters, mode 0600)");
   app.add_flag("--no-link", o.no_link, "run without any link (no key needed)");
   app.add_option("--duration", o.duration_s, "stop after SECONDS (0 = run until SIGINT/SIGTERM)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_in(0, 1e9));
   app.add_option("--vehicle-id", o.vehicle_id, "vehicle id sent in every datagram")
-      ->check(CLI::Range(1, 65535))
+      ->check(integer_in(1, 65535))
       ->capture_default_str();
   app.add_option("--health-rate", o.health_rate_hz, "agent health telemetry rate, Hz")
-      ->check(CLI::Range(1.0, 50.0))
+      ->check(finite_in(1, 50))
       ->capture_default_str();
   app.add_option("--gen-key", gen_key, "write a new random key to FILE (mode 0600) and exit");
 
@@ -37,15 +94,21 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
     return out;
   } catch (const CLI::ParseError& e) {
     out.exit_code = 2;
-    out.text = std::string("vireo-agent: ") + e.what() + " (see --help)\n";
+    std::string what = e.what();
+    // One line whatever the parser says (some CLI11 messages span lines).
+    for (char& c : what) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    out.text = "vireo-agent: " + what + " (see --help)\n";
     return out;
   }
   if (!gen_key.empty()) {
     o.gen_key = gen_key;
   } else if (!o.no_link && o.key_file.empty()) {
     out.exit_code = 2;
-    out.text = "vireo-agent: --key FILE is required (make one with: vireo-agent --gen-key FILE),"
-               " or pass --no-link\n";
+    out.text =
+        "vireo-agent: --key FILE is required (make one with: vireo-agent --gen-key FILE),"
+        " or pass --no-link\n";
     return out;
   }
   out.options = o;

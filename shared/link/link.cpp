@@ -26,6 +26,7 @@ constexpr auto kTick = std::chrono::milliseconds(50);
 constexpr std::int64_t kMaxPlausibleRttNs = 10'000'000'000;
 constexpr std::size_t kMaxForgottenPeers = 256;
 constexpr std::size_t kMaxSessionLedgers = 32;
+constexpr std::size_t kMaxSessionWindows = 64;
 
 std::int64_t ns(std::chrono::milliseconds ms) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(ms).count();
@@ -77,8 +78,7 @@ struct Link::Peer {
 
 Link::Link(boost::asio::io_context& io, std::unique_ptr<transport::Transport> transport,
            LinkConfig config)
-    : io_(io),
-      transport_(std::move(transport)),
+    : transport_(std::move(transport)),
       config_(std::move(config)),
       auth_(config_.key),
       session_id_(config_.session_id ? config_.session_id : random_session_id()),
@@ -142,6 +142,21 @@ CommandLedger& Link::ledger_for(std::uint32_t sender_session, std::int64_t now) 
   return it->second.ledger;
 }
 
+SeqVerdict Link::check_session(const Header& h, std::int64_t now) {
+  const SessionKey key{h.sender, h.session_id};
+  auto it = session_windows_.find(key);
+  if (it == session_windows_.end()) {
+    if (session_windows_.size() >= kMaxSessionWindows) {
+      session_windows_.erase(std::min_element(
+          session_windows_.begin(), session_windows_.end(),
+          [](auto& a, auto& b) { return a.second.last_used_ns < b.second.last_used_ns; }));
+    }
+    it = session_windows_.emplace(key, SessionWindow{}).first;
+  }
+  it->second.last_used_ns = now;
+  return it->second.window.check_and_mark(h.session_id, h.seq, h.send_time_ns);
+}
+
 void Link::event(const std::string& line) {
   if (on_event) on_event(line);
 }
@@ -172,6 +187,13 @@ void Link::receive(std::span<const std::uint8_t> datagram, const Endpoint& from)
   auto decoded = decode_payload(h.type, opened->payload);
   if (!decoded) {
     (p ? p->stats : unknown_).on_rejected(decoded.error(), now);
+    return;
+  }
+  // Freshness is a property of the sender's session, not of the address it arrives from.
+  if (const SeqVerdict seen = check_session(h, now); !accepted(seen)) {
+    (p ? p->stats : unknown_)
+        .on_rejected(seen == SeqVerdict::duplicate ? DropReason::duplicate : DropReason::replayed,
+                     now);
     return;
   }
   if (!p) {

@@ -126,7 +126,6 @@ class Link {
   protocol::CommandLedger& ledger_for(std::uint32_t sender_session, std::int64_t now_ns);
   void event(const std::string& text);
 
-  boost::asio::io_context& io_;
   std::unique_ptr<transport::Transport> transport_;
   LinkConfig config_;
   protocol::Authenticator auth_;
@@ -142,6 +141,20 @@ class Link {
     std::int64_t last_used_ns = 0;
   };
   std::map<std::uint32_t, SessionLedger> ledgers_;
+  /// Replay windows per sender session, whatever address a datagram comes from: a capture
+  /// replayed from another address (or after its peer was forgotten) is a duplicate here, so it
+  /// neither makes a new peer nor gets an answer. Bounded; the least recently heard goes first.
+  struct SessionKey {
+    protocol::Role role;
+    std::uint32_t session_id;
+    auto operator<=>(const SessionKey&) const = default;
+  };
+  struct SessionWindow {
+    protocol::ReplayWindow window;
+    std::int64_t last_used_ns = 0;
+  };
+  std::map<SessionKey, SessionWindow> session_windows_;
+  protocol::SeqVerdict check_session(const protocol::Header& h, std::int64_t now_ns);
   protocol::LinkStats unknown_;
   boost::asio::steady_timer timer_;
   std::int64_t next_heartbeat_ns_ = 0;

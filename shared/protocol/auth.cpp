@@ -64,7 +64,7 @@ Result<Key, std::string> load_key_file(const std::filesystem::path& path) {
   if (st.st_mode & (S_IRWXG | S_IRWXO)) {
     char mode[8];
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
-    return name + ": readable by others (mode " + mode + "); run chmod 600 on it";
+    return name + ": readable by group or others (mode " + mode + "); run chmod 600 on it";
   }
   // A key file is 64 hex characters and perhaps some whitespace; read a little more than that so
   // the length error can say how long it is, but never a whole large file someone pointed us at.

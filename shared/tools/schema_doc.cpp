@@ -37,10 +37,6 @@ template <>
 struct TypeName<float> {
   static constexpr const char* v = "f32";
 };
-template <>
-struct TypeName<double> {
-  static constexpr const char* v = "f64";
-};
 
 // Collects one table row per field; nested structs are listed after their parent.
 class DocVisitor {

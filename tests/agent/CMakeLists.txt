@@ -1,0 +1,17 @@
+# The agent: its command line in-process, then the real vireo-agent process over loopback UDP.
+
+vireo_test(vireo-test-agent-options SOURCES options_test.cpp DEPS vireo::runtime LABELS unit)
+
+# Test support shared by the process-level tests: spawning the agent, a test ground station.
+add_library(vireo_agent_test_support STATIC agent_process.cpp ground_station.cpp)
+target_include_directories(vireo_agent_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(vireo_agent_test_support PUBLIC vireo::link PRIVATE vireo_options)
+target_compile_definitions(vireo_agent_test_support
+                           PRIVATE VIREO_AGENT_PATH="$<TARGET_FILE:vireo-agent>")
+add_dependencies(vireo_agent_test_support vireo-agent)
+
+vireo_test(vireo-test-agent-process SOURCES agent_process_test.cpp
+           DEPS vireo_agent_test_support LABELS integration)
+# Issue 2's fuzz bar: 100,000+ bad datagrams at a running agent.
+vireo_test(vireo-test-agent-fuzz-bar SOURCES fuzz_bar_test.cpp
+           DEPS vireo_agent_test_support LABELS integration)

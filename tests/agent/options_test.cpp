@@ -1,0 +1,149 @@
+// runtime::parse_agent_options: the agent's command line (design.md §3.1) without a process.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "runtime/options.h"
+
+namespace {
+
+using vireo::runtime::parse_agent_options;
+using vireo::runtime::ParseOutcome;
+
+ParseOutcome parse(std::vector<std::string> args) {
+  args.insert(args.begin(), "vireo-agent");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  return parse_agent_options(static_cast<int>(argv.size()), argv.data(), "1.2.3");
+}
+
+long newlines(const std::string& s) {
+  return std::count(s.begin(), s.end(), '\n');
+}
+
+// A bad command line: no options, exit code 2, and exactly one line that names the culprit.
+void expect_one_line_error(const std::vector<std::string>& args, const std::string& names) {
+  SCOPED_TRACE(::testing::PrintToString(args));
+  const ParseOutcome out = parse(args);
+  EXPECT_FALSE(out.options.has_value());
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_EQ(newlines(out.text), 1) << out.text;
+  EXPECT_EQ(out.text.back(), '\n');
+  EXPECT_EQ(out.text.rfind("vireo-agent: ", 0), 0u) << out.text;
+  EXPECT_NE(out.text.find(names), std::string::npos) << out.text;
+}
+
+TEST(ParseAgentOptions, HelpListsTheOptionsAndExitsZero) {
+  const ParseOutcome out = parse({"--help"});
+  EXPECT_FALSE(out.options.has_value());
+  EXPECT_EQ(out.exit_code, 0);
+  for (const char* option : {"--listen", "--gs", "--key", "--no-link", "--duration", "--vehicle-id",
+                             "--health-rate", "--gen-key", "--version"}) {
+    EXPECT_NE(out.text.find(option), std::string::npos) << option;
+  }
+  EXPECT_EQ(parse({"-h"}).exit_code, 0);
+}
+
+TEST(ParseAgentOptions, VersionPrintsOneLineAndExitsZero) {
+  const ParseOutcome out = parse({"--version"});
+  EXPECT_FALSE(out.options.has_value());
+  EXPECT_EQ(out.exit_code, 0);
+  EXPECT_EQ(out.text, "vireo-agent 1.2.3\n");
+}
+
+TEST(ParseAgentOptions, MissingKeySaysHowToMakeOne) {
+  const ParseOutcome out = parse({});
+  EXPECT_FALSE(out.options.has_value());
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_EQ(out.text,
+            "vireo-agent: --key FILE is required (make one with: vireo-agent --gen-key FILE),"
+            " or pass --no-link\n");
+}
+
+TEST(ParseAgentOptions, DefaultsWithAKey) {
+  const ParseOutcome out = parse({"--key", "k.key"});
+  ASSERT_TRUE(out.options.has_value()) << out.text;
+  EXPECT_EQ(out.exit_code, 0);
+  EXPECT_EQ(out.options->key_file, "k.key");
+  EXPECT_EQ(out.options->listen, "0.0.0.0:47800");
+  EXPECT_TRUE(out.options->gs.empty());
+  EXPECT_FALSE(out.options->no_link);
+  EXPECT_EQ(out.options->duration_s, 0.0);
+  EXPECT_EQ(out.options->vehicle_id, 1);
+  EXPECT_EQ(out.options->health_rate_hz, 10.0);
+  EXPECT_FALSE(out.options->gen_key.has_value());
+}
+
+TEST(ParseAgentOptions, EveryOptionIsRead) {
+  const ParseOutcome out =
+      parse({"--key", "/tmp/k", "--listen", "127.0.0.1:47900", "--gs", "127.0.0.1:47901", "--gs",
+             "[::1]:47902", "--duration", "2.5", "--vehicle-id", "65535", "--health-rate", "50"});
+  ASSERT_TRUE(out.options.has_value()) << out.text;
+  const auto& o = *out.options;
+  EXPECT_EQ(o.key_file, "/tmp/k");
+  EXPECT_EQ(o.listen, "127.0.0.1:47900");
+  EXPECT_EQ(o.gs, (std::vector<std::string>{"127.0.0.1:47901", "[::1]:47902"}));
+  EXPECT_EQ(o.duration_s, 2.5);
+  EXPECT_EQ(o.vehicle_id, 65535);
+  EXPECT_EQ(o.health_rate_hz, 50.0);
+}
+
+TEST(ParseAgentOptions, NoLinkNeedsNoKey) {
+  const ParseOutcome out = parse({"--no-link", "--health-rate", "1"});
+  ASSERT_TRUE(out.options.has_value()) << out.text;
+  EXPECT_TRUE(out.options->no_link);
+  EXPECT_EQ(out.options->health_rate_hz, 1.0);
+}
+
+TEST(ParseAgentOptions, GenKeyNeedsNoKey) {
+  const ParseOutcome out = parse({"--gen-key", "/tmp/new.key"});
+  ASSERT_TRUE(out.options.has_value()) << out.text;
+  ASSERT_TRUE(out.options->gen_key.has_value());
+  EXPECT_EQ(*out.options->gen_key, "/tmp/new.key");
+}
+
+TEST(ParseAgentOptions, BadVehicleIdIsOneLine) {
+  for (const char* bad : {"0", "65536", "-1", "abc", "1.5", "", "99999999999999999999"}) {
+    expect_one_line_error({"--key", "k", "--vehicle-id", bad}, "--vehicle-id");
+  }
+  expect_one_line_error({"--key", "k", "--vehicle-id"}, "--vehicle-id");
+}
+
+TEST(ParseAgentOptions, VehicleIdErrorSaysWhatIsWrong) {
+  EXPECT_NE(parse({"--key", "k", "--vehicle-id", "abc"}).text.find("'abc' is not an integer"),
+            std::string::npos);
+  EXPECT_NE(parse({"--key", "k", "--vehicle-id", "0"}).text.find("'0' is outside 1..65535"),
+            std::string::npos);
+}
+
+TEST(ParseAgentOptions, HealthRateOutOfRangeIsOneLine) {
+  for (const char* bad : {"0", "0.99", "50.01", "500", "-10", "nan", "inf", "-inf", "fast"}) {
+    expect_one_line_error({"--key", "k", "--health-rate", bad}, "--health-rate");
+  }
+  EXPECT_NE(parse({"--key", "k", "--health-rate", "500"}).text.find("'500' is outside 1..50"),
+            std::string::npos);
+  EXPECT_NE(parse({"--key", "k", "--health-rate", "nan"}).text.find("'nan' is not a number"),
+            std::string::npos);
+}
+
+TEST(ParseAgentOptions, BadDurationIsOneLine) {
+  for (const char* bad : {"-1", "nan", "inf", "1e300", "soon"}) {
+    expect_one_line_error({"--key", "k", "--duration", bad}, "--duration");
+  }
+}
+
+TEST(ParseAgentOptions, BadAddressesAreOneLine) {
+  expect_one_line_error({"--key", "k", "--listen", "47800"}, "--listen");
+  expect_one_line_error({"--key", "k", "--listen", "127.0.0.1:99999"}, "--listen");
+  expect_one_line_error({"--key", "k", "--gs", "127.0.0.1:"}, "--gs");
+}
+
+TEST(ParseAgentOptions, UnknownOptionIsOneLine) {
+  expect_one_line_error({"--key", "k", "--bogus"}, "--bogus");
+  expect_one_line_error({"--no-link", "--source", "sim"}, "--source");  // comes with the simulator
+  expect_one_line_error({"--key", "k", "stray"}, "stray");
+}
+
+}  // namespace
