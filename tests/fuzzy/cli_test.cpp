@@ -1,0 +1,163 @@
+// vireo-fuzzy as a user runs it: eval, convert, surface, check, and bad arguments.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "fuzzy/controller.h"
+#include "fuzzy/rule_text.h"
+#include "fuzzy_io/formats.h"
+
+namespace vireo::fuzzy {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kControllers = VIREO_CONTROLLERS_DIR;
+
+struct Outcome {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vireo_fuzzy_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Outcome run(const std::string& args, const std::string& stdin_text = "") {
+    const fs::path in = dir_ / "stdin", out = dir_ / "stdout", err = dir_ / "stderr";
+    std::ofstream(in) << stdin_text;
+    // Under ThreadSanitizer, ignore what it finds in the third-party libraries vireo-fuzzy loads.
+    const std::string cmd = std::string("TSAN_OPTIONS=\"$TSAN_OPTIONS suppressions=") +
+                            VIREO_TSAN_SUPPRESSIONS + "\" " + VIREO_FUZZY_BIN + " " + args + " < " +
+                            in.string() + " > " + out.string() + " 2> " + err.string();
+    const int raw = std::system(cmd.c_str());
+    return Outcome{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  }
+  fs::path dir_;
+};
+
+std::string pan() {
+  return (kControllers / "pan.json").string();
+}
+
+TEST_F(Cli, CheckReportsAValidController) {
+  const Outcome r = run("check " + pan());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("valid: 'pan' version 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("49 rules"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, CheckListsEveryProblemAndFails) {
+  std::string text = slurp(kControllers / "pan.json");
+  text.replace(text.find("[-320, 320]"), 11, "[320, -320]");
+  text.replace(text.find("\"NB NB NB NB NB NM NM\""), 22, "\"NB NB NB NB NB NM XX\"");
+  std::ofstream(dir_ / "bad.json") << text;
+  const Outcome r = run("check " + (dir_ / "bad.json").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("inputs[0].range: needs finite min < max, got 320, -320 [range_invalid]"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("table.cells[0][6]: 'pan_cnt' has no term 'XX' [table_unknown_term]"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("invalid (2 problems)"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, EvalReadsNamedColumnsInAnyOrderAndReportsClamping) {
+  const Outcome r = run("eval " + pan(),
+                        "timestamp_ns,derr_u_px_per_frame,err_u_px\n1,0,0\n2,-3.5,120\n3,0,900\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto d = fuzzy_io::read_file(kControllers / "pan.json");
+  const auto c = Controller::compile(d->definition);
+  std::ostringstream want;
+  want << "pan_cnt\n";
+  for (const auto& in : {std::array<double, 2>{0, 0}, {120, -3.5}, {900, 0}}) {
+    double out[1];
+    c->evaluate(in, out);
+    want << format_number(out[0]) << "\n";
+  }
+  EXPECT_EQ(r.out, want.str());
+  EXPECT_NE(r.err.find("ignoring columns timestamp_ns"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("line 4: err_u_px = 900 is outside [-320, 320]: clamped"), std::string::npos)
+      << r.err;
+}
+
+TEST_F(Cli, EvalWritesNanWhereNoRuleFires) {
+  std::ofstream(dir_ / "gap.fll")
+      << "Engine: gap\nInputVariable: x\n  range: 0 10\n"
+         "  lock-range: true\n  term: low Triangle 0 0 2\n"
+         "OutputVariable: y\n  range: 0 1\n  defuzzifier: Centroid 100\n"
+         "  term: one Triangle 0 1 1\nRuleBlock: r\n"
+         "  rule: if x is low then y is one\n";
+  const Outcome r = run("eval -q " + (dir_ / "gap.fll").string(), "x\n5\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "y\nnan\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(Cli, EvalRefusesAHeaderWithoutTheInputs) {
+  const Outcome r = run("eval " + pan(), "err_u_px\n1\n");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("the header lacks the input derr_u_px_per_frame"), std::string::npos)
+      << r.err;
+}
+
+TEST_F(Cli, ConvertsBetweenFormatsAndBack) {
+  const std::string fll = (dir_ / "pan.fll").string(), fis = (dir_ / "pan.fis").string(),
+                    json = (dir_ / "back.json").string();
+  ASSERT_EQ(run("convert " + pan() + " " + fll).status, 0);
+  ASSERT_EQ(run("convert " + fll + " " + fis).status, 0);
+  ASSERT_EQ(run("convert " + fis + " " + json).status, 0);
+  const std::string csv = "err_u_px,derr_u_px_per_frame\n-250,10\n33.3,-7\n0,0\n190,150\n";
+  const Outcome a = run("eval -q " + pan(), csv), b = run("eval -q " + json, csv);
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(slurp(fll).find("defuzzifier: Centroid 100"), std::string::npos);
+  const Outcome r =
+      run("convert " + pan() + " " + (dir_ / "hi.fll").string() + " --resolution 10000");
+  EXPECT_NE(slurp(dir_ / "hi.fll").find("Centroid 10000"), std::string::npos);
+  EXPECT_NE(r.err.find("note: FLL has no units"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, SurfaceWritesAPng) {
+  const fs::path png = dir_ / "surface.png";
+  const Outcome r = run("surface " + pan() + " -o " + png.string() + " --width 640 --height 480");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string bytes = slurp(png);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+}
+
+TEST_F(Cli, BadArgumentsExitNonZeroWithOneLine) {
+  for (const std::string& args :
+       std::vector<std::string>{"", "frobnicate x", "eval", "surface " + pan(),
+                                "check /nonexistent.json", "convert a.json b.txt"}) {
+    const Outcome r = run(args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_FALSE(r.err.empty()) << args;
+    if (args != "check /nonexistent.json") {
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    }
+  }
+  const Outcome v = run("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("vireo-fuzzy ", 0), 0u);
+}
+
+}  // namespace
+}  // namespace vireo::fuzzy

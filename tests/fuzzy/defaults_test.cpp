@@ -1,0 +1,158 @@
+// The three default controllers: their shape as documented in docs/fuzzy.md, and their behaviour
+// in the reference loop (640×480 camera at 30 Hz, 7.5 px per servo count, one frame of latency).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "fuzzy/controller.h"
+#include "fuzzy_io/formats.h"
+
+namespace vireo::fuzzy {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kControllers = VIREO_CONTROLLERS_DIR;
+
+Controller load(const char* name) {
+  auto r = fuzzy_io::read_file(kControllers / name);
+  EXPECT_TRUE(r.ok()) << name;
+  auto c = Controller::compile(r->definition);
+  EXPECT_TRUE(c.ok()) << name;
+  return std::move(*c);
+}
+
+double eval(const Controller& c, double e, double de) {
+  const double in[] = {e, de};
+  double out[1];
+  c.evaluate(in, out);
+  return out[0];
+}
+
+TEST(Defaults, ShapeAsDocumented) {
+  struct Want {
+    const char* file;
+    const char* err;
+    const char* derr;
+    const char* out;
+    double err_max, derr_max, out_max;
+    Shape shape;
+  };
+  for (const Want& w : {Want{"pan.json", "err_u_px", "derr_u_px_per_frame", "pan_cnt", 320, 200, 20,
+                             Shape::triangle},
+                        Want{"tilt.json", "err_v_px", "derr_v_px_per_frame", "tilt_cnt", 240, 150,
+                             15, Shape::triangle},
+                        Want{"heading.json", "err_u_px", "derr_u_px_per_frame", "heading_rad", 320,
+                             200, 0.5, Shape::trapezoid}}) {
+    const Controller c = load(w.file);
+    ASSERT_EQ(c.input_count(), 2u);
+    ASSERT_EQ(c.output_count(), 1u);
+    EXPECT_EQ(c.input(0).name, w.err);
+    EXPECT_EQ(c.input(1).name, w.derr);
+    EXPECT_EQ(c.output(0).name, w.out);
+    EXPECT_EQ(c.input(0).max, w.err_max);
+    EXPECT_EQ(c.input(0).min, -w.err_max);
+    EXPECT_EQ(c.input(1).max, w.derr_max);
+    EXPECT_EQ(c.output(0).max, w.out_max);
+    EXPECT_EQ(c.rules().size(), 49u);
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_EQ(c.input_terms(i).size(), 7u);
+      for (const Term& t : c.input_terms(i)) EXPECT_EQ(t.shape, w.shape);
+    }
+    ASSERT_EQ(c.output_terms(0).size(), 7u);
+    for (const Term& t : c.output_terms(0)) EXPECT_EQ(t.shape, w.shape);
+    // Odd symmetry: f(-e, -de) = -f(e, de); zero in the middle.
+    EXPECT_NEAR(eval(c, 0, 0), 0.0, 1e-12);
+    for (double e : {-300.0, -120.0, -33.0, 7.0, 64.0, 190.0}) {
+      for (double de : {-150.0, -20.0, 0.0, 3.0, 90.0}) {
+        EXPECT_NEAR(eval(c, e, de), -eval(c, -e, -de), 1e-9 * w.out_max) << w.file;
+      }
+    }
+    // Monotone in the error when the error is steady.
+    double last = -1e9;
+    for (double e = -w.err_max; e <= w.err_max; e += w.err_max / 64) {
+      const double u = eval(c, e, 0);
+      EXPECT_GE(u, last - 1e-12) << w.file << " at " << e;
+      last = u;
+    }
+  }
+}
+
+TEST(Defaults, PlatformOutputsHaveTheImportantSectorNearZero) {
+  for (const char* file : {"pan.json", "tilt.json"}) {
+    const Controller c = load(file);
+    const auto& t = c.output_terms(0);
+    const double range = c.output(0).max;
+    // Five of the seven peaks (NM..PM) lie in the middle 30 % of the range.
+    EXPECT_NEAR(t[4].params[1], 0.15 * range, 1e-12) << file;
+    EXPECT_NEAR(t[5].params[1], 0.30 * range, 1e-12) << file;
+    EXPECT_NEAR(t[6].params[1], range, 1e-12) << file;
+    // So small errors get small, finely graded moves and large errors big ones.
+    const double e_max = c.input(0).max;
+    EXPECT_LT(eval(c, 0.1 * e_max, 0), 0.06 * range) << file;
+    EXPECT_GT(eval(c, e_max, 0), 0.7 * range) << file;
+  }
+}
+
+TEST(Defaults, HeadingHasAFlatZeroRegionAndAnswersOnlyLargeErrors) {
+  const Controller c = load("heading.json");
+  for (double e = -100; e <= 100; e += 5) {
+    for (double de = -40; de <= 40; de += 10)
+      EXPECT_NEAR(eval(c, e, de), 0.0, 1e-15) << e << " " << de;
+  }
+  EXPECT_GT(eval(c, 320, 0), 0.25);
+  EXPECT_LT(eval(c, -320, 0), -0.25);
+}
+
+struct Step {
+  double overshoot;  ///< the largest error past zero, as a fraction of the step
+  int settled;       ///< first frame from which |error| stays within 2 % of the step + 1 px
+};
+
+/// The reference loop: e_k = target - a * p_{k - 1 - latency}; p_k = p_{k-1} + u(e_k, e_k -
+/// e_{k-1}). With latency 1 a command issued at frame k first shows in the error of frame k + 2.
+Step step_response(const Controller& c, double step_px, double px_per_count, int latency) {
+  std::vector<double> position(200, 0.0);
+  double prev = step_px;
+  Step s{0, -1};
+  for (int k = 0; k < 150; ++k) {
+    const int seen = k - 1 - latency;
+    const double e =
+        step_px - px_per_count * (seen >= 0 ? position[static_cast<std::size_t>(seen)] : 0);
+    const double de = k == 0 ? 0 : e - prev;
+    prev = e;
+    const double u = eval(c, e, de);
+    position[static_cast<std::size_t>(k)] = (k ? position[static_cast<std::size_t>(k) - 1] : 0) + u;
+    s.overshoot = std::max(s.overshoot, -e / step_px);
+    if (std::abs(e) > 0.02 * step_px + 1) {
+      s.settled = -1;
+    } else if (s.settled < 0) {
+      s.settled = k;
+    }
+  }
+  return s;
+}
+
+TEST(Defaults, PlatformLoopSettlesQuicklyWithoutOvershootAndToleratesModelErrors) {
+  for (const char* file : {"pan.json", "tilt.json"}) {
+    const Controller c = load(file);
+    const double edge = c.input(0).max;
+    for (double step : {20.0, 100.0, 0.9 * edge}) {
+      const Step s = step_response(c, step, 7.5, 1);
+      EXPECT_LE(s.overshoot, 0.05) << file << " step " << step;
+      EXPECT_GE(s.settled, 0) << file << " step " << step;
+      EXPECT_LE(s.settled, 16) << file << " step " << step;
+      // Half or one and a half times the plant gain, or one more frame of latency: still settles.
+      for (const auto& [gain, latency] :
+           {std::pair{5.0, 1}, std::pair{11.25, 1}, std::pair{7.5, 2}}) {
+        const Step r = step_response(c, step, gain, latency);
+        EXPECT_GE(r.settled, 0) << file << " step " << step << " gain " << gain << " latency "
+                                << latency;
+        EXPECT_LE(r.overshoot, 0.5) << file << " step " << step << " gain " << gain;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vireo::fuzzy
