@@ -1,2 +1,6 @@
+add_subdirectory(camera)
+add_subdirectory(render)
+add_subdirectory(sim)
+add_subdirectory(io)
 add_subdirectory(runtime)
 vireo_executable(vireo-agent SOURCES main.cpp DEPS vireo::runtime)

@@ -9,6 +9,9 @@
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
+#include "io/sources.h"
 #include "protocol/codec.h"
 
 namespace vireo::runtime {
@@ -48,8 +51,61 @@ void Agent::log(const std::string& line) const {
   std::fprintf(stderr, "[%9.3f] %s\n", t, line.c_str());
 }
 
+protocol::Result<SourcePump::Factory, std::string> Agent::prepare_source() {
+  auto spec = io::parse_source_spec(options_.source);
+  if (!spec) return spec.error();
+  switch (spec->kind) {
+    case io::SourceSpec::Kind::sim: {
+      auto scenario = io::load_scenario(options_.scenario, options_.scenarios_dir);
+      if (!scenario) return scenario.error();
+      sim::SimulatorOptions so;
+      so.seed = options_.seed.value_or(scenario->seed);
+      so.duration_s = options_.duration_s;
+      auto s = std::make_shared<sim::Scenario>(std::move(*scenario));
+      // Building the world takes a fraction of a second: on the source thread.
+      return SourcePump::Factory(
+          [s, so]() -> protocol::Result<std::unique_ptr<io::FrameSource>, std::string> {
+            return std::unique_ptr<io::FrameSource>(std::make_unique<io::SimulatorSource>(*s, so));
+          });
+    }
+    case io::SourceSpec::Kind::dataset: {
+      auto d = io::DatasetSource::open(spec->target);
+      if (!d) return d.error();
+      auto holder = std::make_shared<std::unique_ptr<io::DatasetSource>>(std::move(*d));
+      return SourcePump::Factory(
+          [holder]() -> protocol::Result<std::unique_ptr<io::FrameSource>, std::string> {
+            return std::unique_ptr<io::FrameSource>(std::move(*holder));
+          });
+    }
+    case io::SourceSpec::Kind::v4l2:
+    case io::SourceSpec::Kind::video: {
+      auto v = io::VideoSource::open(spec->target, spec->kind == io::SourceSpec::Kind::v4l2);
+      if (!v) return v.error();
+      auto holder = std::make_shared<std::unique_ptr<io::VideoSource>>(std::move(*v));
+      return SourcePump::Factory(
+          [holder]() -> protocol::Result<std::unique_ptr<io::FrameSource>, std::string> {
+            return std::unique_ptr<io::FrameSource>(std::move(*holder));
+          });
+    }
+  }
+  return std::string("unreachable");
+}
+
 int Agent::run() {
   start_ns_ = steady_now_ns();
+  // The source first: a bad scenario, dataset or device is one line and exit code 2, before
+  // anything else is said.
+  std::optional<SourcePump::Factory> factory;
+  bool source_times_duration = false;  // the source's clock, not the wall's, ends the run
+  if (options_.source != "none") {
+    auto f = prepare_source();
+    if (!f) {
+      std::fprintf(stderr, "vireo-agent: %s\n", f.error().c_str());
+      return 2;
+    }
+    factory = std::move(*f);
+    source_times_duration = options_.source.rfind("v4l2:", 0) != 0;
+  }
   if (!options_.no_link) {
     auto listen = transport::parse_endpoint(options_.listen);
     if (!listen) {
@@ -93,7 +149,7 @@ int Agent::run() {
     log(std::string("stopping on ") + (signal == SIGINT ? "SIGINT" : "SIGTERM"));
     request_stop();
   });
-  if (options_.duration_s > 0) {
+  if (options_.duration_s > 0 && !source_times_duration) {
     duration_timer_.expires_after(
         std::chrono::microseconds(static_cast<std::int64_t>(options_.duration_s * 1e6)));
     duration_timer_.async_wait([this](const boost::system::error_code& error) {
@@ -105,9 +161,28 @@ int Agent::run() {
   next_health_ns_ = steady_now_ns();
   schedule_health();
 
+  if (factory) {
+    PumpConfig pc;
+    pc.realtime = options_.speed == AgentOptions::Speed::realtime;
+    pc.duration_s = source_times_duration ? options_.duration_s : 0;
+    pc.source_enforces_duration = options_.source == "sim";
+    pc.record_dir = options_.record_dataset;
+    const bool terminal = ::isatty(STDERR_FILENO);
+    pc.progress = options_.progress || (!pc.realtime && terminal);
+    pc.progress_terminal = terminal;
+    pump_ = std::make_unique<SourcePump>(
+        std::move(*factory), pc, [this](const std::string& line) { log(line); },
+        [this](int code) {
+          exit_code_ = code;
+          request_stop();
+        });
+    pump_->start();
+  }
+
   // The I/O thread runs the io_context; this thread owns it and joins it on the way out.
   std::thread io_thread([this] { io_.run(); });
   io_thread.join();
+  if (pump_) pump_->stop();
   if (link_) {
     // What the link saw, for the operator and for scripts: every datagram that reached the
     // socket is in one of these lines.
@@ -127,7 +202,7 @@ int Agent::run() {
         std::to_string(t.send_failed) + ")");
   }
   log("stopped");
-  return 0;
+  return exit_code_;
 }
 
 void Agent::request_stop() {

@@ -1,6 +1,7 @@
 /// @file
-/// The agent process: owns the io_context and its thread, the link, and the loops; stops cleanly
-/// on SIGINT/SIGTERM or after --duration.
+/// The agent process: owns the io_context and its thread, the link, the source thread (frames
+/// from the simulator, a dataset or a camera; recording) and the loops; stops cleanly on
+/// SIGINT/SIGTERM, after --duration, or when the source ends.
 #pragma once
 
 #include <boost/asio/io_context.hpp>
@@ -15,6 +16,7 @@
 #include "runtime/loop_meter.h"
 #include "runtime/options.h"
 #include "runtime/process_stats.h"
+#include "runtime/source_pump.h"
 
 namespace vireo::runtime {
 
@@ -34,6 +36,9 @@ class Agent {
   void send_health();
   std::string apply(const protocol::Command& c);
   void log(const std::string& line) const;
+  /// Checks --source (scenario, dataset, device) and returns what the pump will open; an error
+  /// is one line for the operator.
+  protocol::Result<SourcePump::Factory, std::string> prepare_source();
 
   AgentOptions options_;
   std::optional<protocol::Key> key_;
@@ -46,6 +51,8 @@ class Agent {
   std::int64_t next_health_ns_ = 0;
   double health_rate_hz_;
   std::uint32_t commands_applied_ = 0;
+  std::unique_ptr<SourcePump> pump_;
+  std::atomic<int> exit_code_{0};
   LoopMeter health_meter_;
   ProcessSampler sampler_;
   ProcessSampler::Sample last_sample_;

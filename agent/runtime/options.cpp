@@ -4,8 +4,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
+#include "io/sources.h"
 #include "transport/transport.h"
 
 namespace vireo::runtime {
@@ -59,6 +61,17 @@ CLI::Validator endpoint() {
       "HOST:PORT");
 }
 
+// --source: the forms io::parse_source_spec reads, and "none".
+CLI::Validator source_spec() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text == "none") return {};
+        auto s = io::parse_source_spec(text);
+        return s ? std::string() : s.error();
+      },
+      "SOURCE");
+}
+
 }  // namespace
 
 ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::string& version) {
@@ -82,6 +95,29 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
       ->check(finite_in(1, 50))
       ->capture_default_str();
   app.add_option("--gen-key", gen_key, "write a new random key to FILE (mode 0600) and exit");
+  app.add_option("--source", o.source,
+                 "where frames come from: sim, dataset:DIR, v4l2:/dev/videoN, video:FILE, or none "
+                 "(link only, no cameras)")
+      ->check(source_spec())
+      ->capture_default_str();
+  auto* scenario = app.add_option("--scenario", o.scenario,
+                                  "--source sim: scenario NAME (resources/scenarios) or FILE.yaml")
+                       ->capture_default_str();
+  app.add_option("--scenarios-dir", o.scenarios_dir, "where --scenario NAME is looked up");
+  std::string speed = "realtime";
+  app.add_option("--speed", speed,
+                 "realtime (paced to the stamps) or max (as fast as possible, lock-step)")
+      ->check(CLI::IsMember({"realtime", "max"}))
+      ->capture_default_str();
+  std::uint64_t seed = 0;
+  auto* seed_opt =
+      app.add_option("--seed", seed, "--source sim: random seed (default: the scenario's)")
+          ->check(integer_in(0, std::numeric_limits<long>::max()));
+  std::string record;
+  app.add_option("--record-dataset", record,
+                 "write every frame and state to DIR in the ASL/EuRoC layout (docs/datasets.md)");
+  app.add_flag("--progress", o.progress,
+               "show progress (frames, rate, time left) even when stderr is not a terminal");
 
   ParseOutcome out;
   try {
@@ -102,6 +138,21 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
     out.text = "vireo-agent: " + what + " (see --help)\n";
     return out;
   }
+  o.speed = speed == "max" ? AgentOptions::Speed::max : AgentOptions::Speed::realtime;
+  if (seed_opt->count() > 0) o.seed = seed;
+  if (!record.empty()) o.record_dataset = record;
+  if (o.source != "sim" && (scenario->count() > 0 || seed_opt->count() > 0)) {
+    out.exit_code = 2;
+    out.text = std::string("vireo-agent: ") + (scenario->count() > 0 ? "--scenario" : "--seed") +
+               " applies only to --source sim (see --help)\n";
+    return out;
+  }
+  if (o.source == "none" && o.record_dataset) {
+    out.exit_code = 2;
+    out.text = "vireo-agent: --record-dataset needs a source with frames, not --source none\n";
+    return out;
+  }
+  if (o.scenarios_dir.empty()) o.scenarios_dir = VIREO_SCENARIO_DIR;
   if (!gen_key.empty()) {
     o.gen_key = gen_key;
   } else if (!o.no_link && o.key_file.empty()) {

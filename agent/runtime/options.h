@@ -1,7 +1,10 @@
 /// @file
 /// The agent's command line (design.md §3.1). Options arrive with the features they drive.
+/// `--duration` counts source time: simulated seconds, dataset seconds, or wall seconds for a live
+/// camera or --source none.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -12,6 +15,17 @@
 namespace vireo::runtime {
 
 struct AgentOptions {
+  /// Where frames come from: "none" (link only), "sim", "dataset:DIR", "v4l2:/dev/videoN",
+  /// "video:FILE" (see io::parse_source_spec). The default stays "none" so a bare agent is the
+  /// light link-only process the link tests measure; `./vireo demo` passes --source sim.
+  std::string source = "none";
+  std::string scenario = "manual";      ///< --source sim: a name in scenarios_dir or a .yaml path
+  std::filesystem::path scenarios_dir;  ///< default: the build's resources/scenarios
+  enum class Speed { realtime, max } speed = Speed::realtime;
+  std::optional<std::uint64_t> seed;  ///< --source sim: overrides the scenario's seed
+  std::optional<std::filesystem::path> record_dataset;
+  bool progress = false;  ///< force the progress line (default: on a terminal with --speed max)
+
   std::string listen = "0.0.0.0:47800";
   std::vector<std::string> gs;  ///< ground stations to push to without waiting to hear them
   std::filesystem::path key_file;

@@ -142,7 +142,6 @@ TEST(ParseAgentOptions, BadAddressesAreOneLine) {
 
 TEST(ParseAgentOptions, UnknownOptionIsOneLine) {
   expect_one_line_error({"--key", "k", "--bogus"}, "--bogus");
-  expect_one_line_error({"--no-link", "--source", "sim"}, "--source");  // comes with the simulator
   expect_one_line_error({"--key", "k", "stray"}, "stray");
 }
 

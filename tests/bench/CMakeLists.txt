@@ -6,6 +6,10 @@ add_executable(vireo-bench-protocol protocol_bench.cpp)
 target_link_libraries(vireo-bench-protocol PRIVATE vireo_options vireo::protocol OpenSSL::Crypto
                                                    benchmark::benchmark)
 
+add_executable(vireo-bench-render render_bench.cpp)
+target_include_directories(vireo-bench-render PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(vireo-bench-render PRIVATE vireo_options vireo::render benchmark::benchmark_main)
+
 # The fuzzy engine against fuzzylite (Debian libfuzzylite-dev, a reference for the tests and this
 # benchmark only, never linked into vireo::fuzzy).
 find_library(FUZZYLITE_LIBRARY fuzzylite REQUIRED)
@@ -14,3 +18,8 @@ target_link_libraries(vireo-bench-fuzzy PRIVATE vireo_options vireo::fuzzy vireo
                                                 ${FUZZYLITE_LIBRARY} benchmark::benchmark)
 target_compile_definitions(vireo-bench-fuzzy PRIVATE
   VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
+
+# The simulator: physics step, a simulated second without rendering, dataset PNG encoding.
+add_executable(vireo-bench-sim sim_bench.cpp)
+target_link_libraries(vireo-bench-sim PRIVATE vireo_options vireo::sim vireo::io opencv_imgproc
+                                              benchmark::benchmark)

@@ -1,0 +1,174 @@
+#include "runtime/source_pump.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "io/dataset.h"
+#include "io/sources.h"
+
+namespace vireo::runtime {
+
+std::string progress_line(std::uint64_t frames, double elapsed_s, double done_s, double total_s) {
+  char buf[160];
+  const double rate = elapsed_s > 0 ? static_cast<double>(frames) / elapsed_s : 0;
+  int n = std::snprintf(buf, sizeof buf, "%llu frames, %.1f frames/s",
+                        static_cast<unsigned long long>(frames), rate);
+  if (total_s > 0) {
+    const double f = std::clamp(done_s / total_s, 0.0, 1.0);
+    n += std::snprintf(buf + n, sizeof buf - n, ", %.0f%% (%.1f of %.1f s)", 100 * f, done_s,
+                       total_s);
+    if (f > 0.001 && elapsed_s > 0.5) {
+      const double left = elapsed_s * (1 - f) / f;
+      std::snprintf(buf + n, sizeof buf - n, ", %.0f s left", std::ceil(left));
+    }
+  }
+  return buf;
+}
+
+SourcePump::SourcePump(Factory factory, PumpConfig config, Log log, Finished finished)
+    : factory_(std::move(factory)),
+      config_(std::move(config)),
+      log_(std::move(log)),
+      finished_(std::move(finished)) {}
+
+SourcePump::~SourcePump() {
+  stop();
+}
+
+void SourcePump::start() {
+  thread_ = std::thread([this] { run(); });
+}
+
+void SourcePump::stop() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+PumpStats SourcePump::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+void SourcePump::run() {
+  auto made = factory_();
+  if (!made) {
+    log_("vireo-agent: " + made.error());
+    if (finished_) finished_(1);
+    return;
+  }
+  std::unique_ptr<io::FrameSource> source = std::move(*made);
+  if (config_.realtime && !source->live()) {
+    source = std::make_unique<io::PacedSource>(std::move(source));
+  }
+  actuators_ = source->actuators();
+  log_("source " + source->description() + ": " + std::to_string(source->cameras().size()) +
+       " cameras" + (config_.realtime ? ", real time" : ", as fast as possible"));
+  const int code = pump(*source);
+  actuators_ = nullptr;
+  if (finished_ && !stop_) finished_(code);
+}
+
+int SourcePump::pump(io::FrameSource& source) {
+  std::unique_ptr<io::DatasetWriter> writer;
+  if (config_.record_dir) {
+    auto w = io::DatasetWriter::create(*config_.record_dir, source.cameras());
+    if (!w) {
+      log_("vireo-agent: --record-dataset: " + w.error());
+      return 1;
+    }
+    writer = std::move(*w);
+    log_("recording the dataset into " + config_.record_dir->string());
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto next_progress = wall_start;
+  const auto span = source.span_ns();
+  double total_s = 0;
+  if (span) total_s = static_cast<double>(span->second - span->first) * 1e-9;
+  if (config_.duration_s > 0 && (total_s == 0 || config_.duration_s < total_s)) {
+    total_s = config_.duration_s;
+  }
+  const std::int64_t duration_ns =
+      static_cast<std::int64_t>(std::llround(config_.duration_s * 1e9));
+  bool printed_progress = false;
+  int code = 0;
+  bool duration_reached = false;
+
+  while (!stop_) {
+    std::optional<io::Event> e = source.next();
+    if (!e) {
+      duration_reached = config_.source_enforces_duration && config_.duration_s > 0;
+      break;
+    }
+    const std::int64_t t = io::stamp_ns(*e);
+    PumpStats s;
+    {
+      std::lock_guard lock(mutex_);
+      if (stats_.first_stamp_ns < 0) stats_.first_stamp_ns = t;
+      if (duration_ns > 0 && t - stats_.first_stamp_ns >= duration_ns) {
+        duration_reached = true;
+        break;
+      }
+      ++stats_.events;
+      if (std::holds_alternative<io::Frame>(*e)) ++stats_.frames;
+      stats_.last_stamp_ns = t;
+      s = stats_;
+    }
+    if (writer) {
+      if (auto err = writer->write(*e)) {
+        log_("vireo-agent: --record-dataset: " + *err);
+        code = 1;
+        break;
+      }
+    }
+    if (on_event) on_event(*e);
+    if (config_.progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now >= next_progress) {
+        next_progress = now + std::chrono::milliseconds(config_.progress_terminal ? 500 : 5000);
+        const double elapsed = std::chrono::duration<double>(now - wall_start).count();
+        const double done = static_cast<double>(t - (span ? span->first : s.first_stamp_ns)) * 1e-9;
+        const std::string line = progress_line(s.frames, elapsed, done, total_s);
+        if (config_.progress_terminal) {
+          std::fprintf(stderr, "\r\033[Kprogress: %s", line.c_str());
+          printed_progress = true;
+        } else {
+          std::fprintf(stderr, "progress: %s\n", line.c_str());
+        }
+        std::fflush(stderr);
+      }
+    }
+  }
+  if (printed_progress) std::fputs("\r\033[K", stderr);
+  if (writer) {
+    if (auto err = writer->close()) {
+      log_("vireo-agent: --record-dataset: " + *err);
+      code = 1;
+    }
+  }
+  if (code == 0 && !source.error().empty()) {
+    log_("vireo-agent: source failed: " + source.error());
+    code = 1;
+  }
+  const PumpStats s = stats();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double covered =
+      s.first_stamp_ns >= 0 ? static_cast<double>(s.last_stamp_ns - s.first_stamp_ns) * 1e-9 : 0;
+  char summary[200];
+  std::snprintf(summary, sizeof summary,
+                "source: %llu frames, %llu events, %.2f s of source time in %.2f s (%.1f frames/s)",
+                static_cast<unsigned long long>(s.frames),
+                static_cast<unsigned long long>(s.events), covered, elapsed,
+                elapsed > 0 ? static_cast<double>(s.frames) / elapsed : 0.0);
+  log_(summary);
+  if (writer && code == 0) {
+    log_("recorded " + std::to_string(writer->frames_written()) + " frames into " +
+         config_.record_dir->string());
+  }
+  if (code == 0 && !stop_) log_(duration_reached ? "duration reached" : "source finished");
+  return code;
+}
+
+}  // namespace vireo::runtime
