@@ -4,38 +4,58 @@ namespace vireo::protocol {
 
 const char* to_string(MessageType t) {
   switch (t) {
-    case MessageType::heartbeat: return "heartbeat";
-    case MessageType::agent_health: return "agent_health";
-    case MessageType::command: return "command";
-    case MessageType::command_ack: return "command_ack";
-    case MessageType::chunk: return "chunk";
+    case MessageType::heartbeat:
+      return "heartbeat";
+    case MessageType::agent_health:
+      return "agent_health";
+    case MessageType::command:
+      return "command";
+    case MessageType::command_ack:
+      return "command_ack";
+    case MessageType::chunk:
+      return "chunk";
   }
   return "unknown";
 }
 
 const char* to_string(Role r) {
   switch (r) {
-    case Role::agent: return "agent";
-    case Role::ground_station: return "ground_station";
-    case Role::probe: return "probe";
+    case Role::agent:
+      return "agent";
+    case Role::ground_station:
+      return "ground_station";
+    case Role::probe:
+      return "probe";
   }
   return "unknown";
 }
 
 const char* to_string(DropReason r) {
   switch (r) {
-    case DropReason::too_short: return "too_short";
-    case DropReason::too_large: return "too_large";
-    case DropReason::bad_magic: return "bad_magic";
-    case DropReason::bad_version: return "bad_version";
-    case DropReason::bad_length: return "bad_length";
-    case DropReason::bad_tag: return "bad_tag";
-    case DropReason::duplicate: return "duplicate";
-    case DropReason::replayed: return "replayed";
-    case DropReason::unknown_type: return "unknown_type";
-    case DropReason::malformed_payload: return "malformed_payload";
-    case DropReason::wrong_role: return "wrong_role";
-    case DropReason::unknown_peer: return "unknown_peer";
+    case DropReason::too_short:
+      return "too_short";
+    case DropReason::too_large:
+      return "too_large";
+    case DropReason::bad_magic:
+      return "bad_magic";
+    case DropReason::bad_version:
+      return "bad_version";
+    case DropReason::bad_length:
+      return "bad_length";
+    case DropReason::bad_tag:
+      return "bad_tag";
+    case DropReason::duplicate:
+      return "duplicate";
+    case DropReason::replayed:
+      return "replayed";
+    case DropReason::unknown_type:
+      return "unknown_type";
+    case DropReason::malformed_payload:
+      return "malformed_payload";
+    case DropReason::wrong_role:
+      return "wrong_role";
+    case DropReason::unknown_peer:
+      return "unknown_peer";
   }
   return "unknown";
 }
@@ -64,13 +84,19 @@ Result<Message, DropReason> decode_as(std::span<const std::uint8_t> payload) {
 }
 }  // namespace
 
-Result<Message, DropReason> decode_payload(MessageType type, std::span<const std::uint8_t> payload) {
+Result<Message, DropReason> decode_payload(MessageType type,
+                                           std::span<const std::uint8_t> payload) {
   switch (type) {
-    case MessageType::heartbeat: return decode_as<Heartbeat>(payload);
-    case MessageType::agent_health: return decode_as<AgentHealth>(payload);
-    case MessageType::command: return decode_as<Command>(payload);
-    case MessageType::command_ack: return decode_as<CommandAck>(payload);
-    case MessageType::chunk: return decode_as<Chunk>(payload);
+    case MessageType::heartbeat:
+      return decode_as<Heartbeat>(payload);
+    case MessageType::agent_health:
+      return decode_as<AgentHealth>(payload);
+    case MessageType::command:
+      return decode_as<Command>(payload);
+    case MessageType::command_ack:
+      return decode_as<CommandAck>(payload);
+    case MessageType::chunk:
+      return decode_as<Chunk>(payload);
   }
   return DropReason::unknown_type;
 }

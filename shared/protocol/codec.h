@@ -13,18 +13,18 @@ namespace vireo::protocol {
 
 /// Why a datagram was dropped. Codes are part of the protocol (they travel in LinkCounters).
 enum class DropReason : std::uint8_t {
-  too_short = 1,          ///< shorter than header + tag
-  too_large = 2,          ///< longer than kMaxDatagramBytes
-  bad_magic = 3,          ///< not a Vireo datagram
-  bad_version = 4,        ///< another protocol version
-  bad_length = 5,         ///< header length disagrees with the datagram size, or reserved bits set
-  bad_tag = 6,            ///< HMAC mismatch: wrong key or tampered
-  duplicate = 7,          ///< sequence number already accepted
-  replayed = 8,           ///< too old for the replay window, or an older session of a known peer
-  unknown_type = 9,       ///< message type this version does not know
-  malformed_payload = 10, ///< payload does not decode (bounds, enum values, trailing bytes)
-  wrong_role = 11,        ///< a message this receiver does not take from that sender
-  unknown_peer = 12,      ///< authenticated, but from an address this end does not talk to
+  too_short = 1,           ///< shorter than header + tag
+  too_large = 2,           ///< longer than kMaxDatagramBytes
+  bad_magic = 3,           ///< not a Vireo datagram
+  bad_version = 4,         ///< another protocol version
+  bad_length = 5,          ///< header length disagrees with the datagram size, or reserved bits set
+  bad_tag = 6,             ///< HMAC mismatch: wrong key or tampered
+  duplicate = 7,           ///< sequence number already accepted
+  replayed = 8,            ///< too old for the replay window, or an older session of a known peer
+  unknown_type = 9,        ///< message type this version does not know
+  malformed_payload = 10,  ///< payload does not decode (bounds, enum values, trailing bytes)
+  wrong_role = 11,         ///< a message this receiver does not take from that sender
+  unknown_peer = 12,       ///< authenticated, but from an address this end does not talk to
 };
 inline constexpr int kDropReasonCount = 12;
 const char* to_string(DropReason r);

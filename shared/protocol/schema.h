@@ -65,7 +65,8 @@ struct Heartbeat {
       "session id of the receiver as last heard by the sender; 0 = not heard yet");
     v("echo_send_time_ns", echo_send_time_ns, "ns",
       "send time (receiver's clock) of the last heartbeat heard from the receiver; 0 = none");
-    v("echo_hold_ns", echo_hold_ns, "ns", "time between hearing that heartbeat and sending this one");
+    v("echo_hold_ns", echo_hold_ns, "ns",
+      "time between hearing that heartbeat and sending this one");
     v("heartbeats_heard", heartbeats_heard, "", "heartbeats heard from the receiver this session");
   }
   bool operator==(const Heartbeat&) const = default;
@@ -222,11 +223,15 @@ struct Chunk {
 using Message = std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk>;
 
 /// Enum values a decoder accepts; anything else is a malformed payload.
-constexpr bool is_known(Role r) { return r >= Role::agent && r <= Role::probe; }
+constexpr bool is_known(Role r) {
+  return r >= Role::agent && r <= Role::probe;
+}
 constexpr bool is_known(CommandKind k) {
   return k >= CommandKind::set_health_rate && k <= CommandKind::reset_link_stats;
 }
-constexpr bool is_known(AckResult r) { return r == AckResult::applied || r == AckResult::rejected; }
+constexpr bool is_known(AckResult r) {
+  return r == AckResult::applied || r == AckResult::rejected;
+}
 constexpr bool is_known(ContentKind c) {
   return c == ContentKind::blob || c == ContentKind::thumbnail_jpeg;
 }

@@ -20,7 +20,9 @@ namespace vireo::protocol {
 static_assert(std::endian::native == std::endian::little, "the codec assumes a little-endian host");
 
 template <class T>
-concept Visitable = requires(T& t, int& v) { t.visit(v); };
+concept Visitable = requires(T& t, int& v) {
+  t.visit(v);
+};
 
 template <class T>
 concept Scalar = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
@@ -41,10 +43,8 @@ class Writer {
     std::memcpy(out_.data() + old, &value, sizeof(T));
   }
   template <class E>
-    requires std::is_enum_v<E>
-  void put(E value) {
-    put(static_cast<std::underlying_type_t<E>>(value));
-  }
+  requires std::is_enum_v<E>
+  void put(E value) { put(static_cast<std::underlying_type_t<E>>(value)); }
   // Values past their bound are cut at it so the output always decodes; callers keep within bounds.
   void put(const Bounded<std::string>& s) {
     put_bytes(s.value.data(), std::min(s.value.size(), s.bound));
@@ -96,7 +96,7 @@ class Reader {
     std::memcpy(&value, in_.data() + pos_ - sizeof(T), sizeof(T));
   }
   template <class E>
-    requires std::is_enum_v<E>
+  requires std::is_enum_v<E>
   void get(E& value) {
     std::underlying_type_t<E> raw{};
     get(raw);

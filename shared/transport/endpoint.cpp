@@ -15,11 +15,13 @@ protocol::Result<Endpoint, std::string> parse_endpoint(const std::string& text) 
   std::string host = text.substr(0, colon);
   const std::string port_text = text.substr(colon + 1);
   unsigned port = 0;
-  const auto [end, ec] = std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
+  const auto [end, ec] =
+      std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
   if (ec != std::errc{} || end != port_text.data() + port_text.size() || port > 65535) {
     return "address '" + text + "': port '" + port_text + "' is not a number 0..65535";
   }
-  if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']')
+    host = host.substr(1, host.size() - 2);
   boost::system::error_code error;
   const auto addr = boost::asio::ip::make_address(host, error);
   if (!error) return Endpoint(addr, static_cast<unsigned short>(port));

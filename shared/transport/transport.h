@@ -33,7 +33,8 @@ class Transport {
   virtual ~Transport() = default;
   /// Starts delivering received datagrams to `handler`.
   virtual void start(ReceiveHandler handler) = 0;
-  /// Sends a copy of `datagram`; never blocks (a datagram that cannot go now is dropped and counted).
+  /// Sends a copy of `datagram`; never blocks (a datagram that cannot go now is dropped and
+  /// counted).
   virtual void send(std::span<const std::uint8_t> datagram, const Endpoint& to) = 0;
   virtual Endpoint local_endpoint() const = 0;
   virtual void close() = 0;
@@ -55,12 +56,12 @@ struct InProcessPair {
 InProcessPair make_in_process_pair(boost::asio::io_context& io);
 
 struct Faults {
-  double loss = 0;        ///< probability a datagram is dropped
-  double duplicate = 0;   ///< probability it is sent twice
-  double reorder = 0;     ///< probability it is held back behind the next one
-  double corrupt = 0;     ///< probability one random byte is flipped
-  double delay_ms = 0;    ///< added latency
-  double jitter_ms = 0;   ///< uniform extra latency 0..jitter
+  double loss = 0;       ///< probability a datagram is dropped
+  double duplicate = 0;  ///< probability it is sent twice
+  double reorder = 0;    ///< probability it is held back behind the next one
+  double corrupt = 0;    ///< probability one random byte is flipped
+  double delay_ms = 0;   ///< added latency
+  double jitter_ms = 0;  ///< uniform extra latency 0..jitter
   std::uint64_t seed = 1;
 };
 

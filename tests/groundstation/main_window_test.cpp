@@ -73,7 +73,8 @@ TEST(MainWindow, RefusesBadTargetsWithTheReason) {
   loose.write(QByteArray(64, 'a'));
   loose.close();
   loose.setPermissions(QFile::ReadOwner | QFile::WriteOwner | QFile::ReadGroup | QFile::ReadOther);
-  EXPECT_TRUE(w.connectToAgent("127.0.0.1:47800", loose.fileName()).contains("readable by group or others"));
+  EXPECT_TRUE(w.connectToAgent("127.0.0.1:47800", loose.fileName())
+                  .contains("readable by group or others"));
   EXPECT_FALSE(w.linkWorker()->isLinkRunning());
   EXPECT_EQ(w.linkPanel()->state(), gsapp::AgentState::not_connected);
   EXPECT_TRUE(w.eventLog()->contains("cannot connect: address 'localhost': expected HOST:PORT"));
