@@ -1,6 +1,9 @@
 vireo_library(runtime
-  SOURCES agent.cpp loop_meter.cpp options.cpp process_stats.cpp source_pump.cpp
-  DEPS vireo::link vireo::io CLI11::CLI11)
+  SOURCES agent.cpp controller_files.cpp loop_meter.cpp options.cpp process_stats.cpp
+          source_pump.cpp telemetry.cpp
+  DEPS vireo::link vireo::io vireo::control CLI11::CLI11
+  PRIVATE_DEPS opencv_imgcodecs opencv_imgproc)
 # Where --scenario NAME is looked up unless --scenarios-dir says otherwise.
 target_compile_definitions(vireo_runtime
-  PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
+  PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"
+          VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")

@@ -13,6 +13,7 @@
 
 #include "io/sources.h"
 #include "protocol/codec.h"
+#include "runtime/controller_files.h"
 
 namespace vireo::runtime {
 
@@ -41,6 +42,7 @@ Agent::Agent(AgentOptions options, std::optional<Key> key)
       signals_(io_, SIGINT, SIGTERM),
       health_timer_(io_),
       duration_timer_(io_),
+      state_timer_(io_),
       health_rate_hz_(options_.health_rate_hz),
       health_meter_("health", 1.0 / options_.health_rate_hz) {}
 
@@ -106,6 +108,13 @@ int Agent::run() {
     factory = std::move(*f);
     source_times_duration = options_.source.rfind("v4l2:", 0) != 0;
   }
+  // The controllers too: the agent never starts with a controller it could not run.
+  auto controllers = load_controllers(options_.controllers_dir);
+  if (!controllers) {
+    std::fprintf(stderr, "vireo-agent: --controllers: %s\n", controllers.error().c_str());
+    return 2;
+  }
+  controllers_ = std::move(*controllers);
   if (!options_.no_link) {
     auto listen = transport::parse_endpoint(options_.listen);
     if (!listen) {
@@ -135,6 +144,7 @@ int Agent::run() {
     link_ = std::make_unique<link::Link>(io_, std::move(udp), config);
     link_->on_event = [this](const std::string& line) { log(line); };
     link_->on_command = [this](const link::Endpoint&, const Command& c) { return apply(c); };
+    link_->on_transfer = [this](const link::Endpoint&, Transfer t) { keep_transfer(t); };
     link_->start();
     const auto local = link_->local_endpoint();
     log("listening on " + local.address().to_string() + ":" + std::to_string(local.port()) +
@@ -144,6 +154,10 @@ int Agent::run() {
     log("running without a link (--no-link)");
   }
 
+  for (const control::SlotStatus& s : controllers_->status()) {
+    log("controller " + s.slot + ": version " + std::to_string(s.version) + " (sha256 " +
+        control::hex(s.sha256, 4) + ") from " + options_.controllers_dir.string());
+  }
   signals_.async_wait([this](const boost::system::error_code& error, int signal) {
     if (error) return;
     log(std::string("stopping on ") + (signal == SIGINT ? "SIGINT" : "SIGTERM"));
@@ -170,13 +184,21 @@ int Agent::run() {
     const bool terminal = ::isatty(STDERR_FILENO);
     pc.progress = options_.progress || (!pc.realtime && terminal);
     pc.progress_terminal = terminal;
+    telemetry_.on_thumbnail = [this](std::vector<std::uint8_t> bytes) {
+      boost::asio::post(io_, [this, bytes = std::move(bytes)] {
+        if (link_) link_->broadcast_transfer(ContentKind::thumbnail_jpeg, bytes);
+      });
+    };
     pump_ = std::make_unique<SourcePump>(
         std::move(*factory), pc, [this](const std::string& line) { log(line); },
         [this](int code) {
           exit_code_ = code;
           request_stop();
         });
+    pump_->on_open = [this](const io::FrameSource& source) { telemetry_.open(source); };
+    pump_->on_event = [this](const io::Event& e) { telemetry_.observe(e); };
     pump_->start();
+    schedule_state();
   }
 
   // The I/O thread runs the io_context; this thread owns it and joins it on the way out.
@@ -209,6 +231,7 @@ void Agent::request_stop() {
   boost::asio::post(io_, [this] {
     health_timer_.cancel();
     duration_timer_.cancel();
+    state_timer_.cancel();
     signals_.cancel();
     if (link_) link_->stop();
     io_.stop();
@@ -245,6 +268,17 @@ void Agent::send_health() {
   h.health_rate_hz = static_cast<float>(health_rate_hz_);
   h.commands_applied = commands_applied_;
   h.loops.push_back(health_meter_.stat(now));
+  h.source = telemetry_.source();
+  h.cameras = telemetry_.cameras();
+  h.thumbnails = telemetry_.thumbnails();
+  for (const control::SlotStatus& s : controllers_->status()) {
+    ControllerStatus c;
+    c.slot = s.slot;
+    c.version = s.version;
+    c.sha256.assign(s.sha256.begin(), s.sha256.end());
+    c.history = static_cast<std::uint8_t>(std::min<std::size_t>(s.history.size(), 255));
+    h.controllers.push_back(std::move(c));
+  }
   for (const auto& p : link_->peers()) {
     if (!p.alive) continue;
     h.link = p.stats.counters;
@@ -270,11 +304,88 @@ std::string Agent::apply(const Command& c) {
       if (!c.body.empty()) return "reset_link_stats: takes no body";
       link_->reset_stats();
       break;
+    case CommandKind::set_thumbnails: {
+      auto body = decode_struct<SetThumbnails>(c.body);
+      if (!body) return "set_thumbnails: malformed body";
+      if (std::string why = telemetry_.set_thumbnails(*body); !why.empty()) return why;
+      log("thumbnails: " + body->camera + ", " + std::to_string(body->max_width) + " px, quality " +
+          std::to_string(body->quality) + ", " + std::to_string(body->rate_hz) + " Hz");
+      break;
+    }
+    case CommandKind::set_controller: {
+      auto body = decode_struct<SetController>(c.body);
+      if (!body) return "set_controller: malformed body";
+      if (std::string why = apply_controller(*body); !why.empty()) return why;
+      break;
+    }
+    case CommandKind::rollback_controller: {
+      auto body = decode_struct<RollbackController>(c.body);
+      if (!body) return "rollback_controller: malformed body";
+      auto running = controllers_->rollback(body->slot, body->version);
+      if (!running) {
+        log("controller " + body->slot + ": rollback to version " + std::to_string(body->version) +
+            " rejected: " + running.error());
+        return "rollback_controller: " + running.error();
+      }
+      log("controller " + body->slot + ": rolled back to version " + std::to_string(*running));
+      break;
+    }
   }
   ++commands_applied_;
-  log("applied command " + std::to_string(c.command_id) + " (" +
-      (c.kind == CommandKind::set_health_rate ? "set_health_rate" : "reset_link_stats") + ")");
+  log("applied command " + std::to_string(c.command_id) + " (" + to_string(c.kind) + ")");
   return {};
+}
+
+std::string Agent::apply_controller(const SetController& c) {
+  if (c.sha256.size() != 32) {
+    return "set_controller: sha256 has " + std::to_string(c.sha256.size()) + " bytes, not 32";
+  }
+  control::Sha256 want;
+  std::copy(c.sha256.begin(), c.sha256.end(), want.begin());
+  auto file = std::find_if(received_files_.rbegin(), received_files_.rend(),
+                           [&](const ReceivedFile& f) { return f.sha256 == want; });
+  if (file == received_files_.rend()) {
+    return "set_controller: no controller file with sha256 " + control::hex(want, 4) +
+           "... received (transfer " + std::to_string(c.transfer_id) + " lost? send it again)";
+  }
+  auto version = controllers_->install(c.slot, file->text);
+  if (!version) {
+    log("controller " + c.slot + ": rejected (sha256 " + control::hex(want, 4) +
+        "): " + version.error());
+    return "set_controller: " + version.error();
+  }
+  log("controller " + c.slot + ": version " + std::to_string(*version) + " installed (sha256 " +
+      control::hex(want, 4) + ")");
+  return {};
+}
+
+void Agent::keep_transfer(const Transfer& t) {
+  // Only controller files are taken from a ground station, at most 256 KiB, the last 4.
+  if (t.content != ContentKind::controller_json || t.data.size() > 256 * 1024) return;
+  ReceivedFile f;
+  f.text.assign(t.data.begin(), t.data.end());
+  f.sha256 = control::sha256(f.text);
+  f.transfer_id = t.transfer_id;
+  received_files_.push_back(std::move(f));
+  if (received_files_.size() > 4) received_files_.erase(received_files_.begin());
+}
+
+void Agent::schedule_state() {
+  // Absolute deadlines, as for health: the rate does not drift with the time spent sending.
+  const auto period =
+      std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / options_.state_rate_hz));
+  const auto now = std::chrono::steady_clock::now();
+  next_state_ = next_state_ == std::chrono::steady_clock::time_point{} || next_state_ + period < now
+                    ? now + period
+                    : next_state_ + period;
+  state_timer_.expires_at(next_state_);
+  state_timer_.async_wait([this](const boost::system::error_code& error) {
+    if (error) return;
+    if (link_) {
+      if (auto state = telemetry_.vehicle_state()) link_->broadcast(*state);
+    }
+    schedule_state();
+  });
 }
 
 }  // namespace vireo::runtime

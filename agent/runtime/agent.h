@@ -12,11 +12,13 @@
 #include <memory>
 #include <optional>
 
+#include "control/controller_set.h"
 #include "link/link.h"
 #include "runtime/loop_meter.h"
 #include "runtime/options.h"
 #include "runtime/process_stats.h"
 #include "runtime/source_pump.h"
+#include "runtime/telemetry.h"
 
 namespace vireo::runtime {
 
@@ -34,7 +36,10 @@ class Agent {
  private:
   void schedule_health();
   void send_health();
+  void schedule_state();
   std::string apply(const protocol::Command& c);
+  std::string apply_controller(const protocol::SetController& c);
+  void keep_transfer(const protocol::Transfer& t);
   void log(const std::string& line) const;
   /// Checks --source (scenario, dataset, device) and returns what the pump will open; an error
   /// is one line for the operator.
@@ -46,12 +51,24 @@ class Agent {
   boost::asio::signal_set signals_;
   boost::asio::steady_timer health_timer_;
   boost::asio::steady_timer duration_timer_;
+  boost::asio::steady_timer state_timer_;
+  std::chrono::steady_clock::time_point next_state_{};
   std::unique_ptr<link::Link> link_;
   std::int64_t start_ns_ = 0;
   std::int64_t next_health_ns_ = 0;
   double health_rate_hz_;
   std::uint32_t commands_applied_ = 0;
   std::unique_ptr<SourcePump> pump_;
+  Telemetry telemetry_;
+  std::unique_ptr<control::ControllerSet> controllers_;
+  /// Controller files received as transfers, newest last (io thread only); set_controller
+  /// names one by its SHA-256.
+  struct ReceivedFile {
+    control::Sha256 sha256;
+    std::uint32_t transfer_id;
+    std::string text;
+  };
+  std::vector<ReceivedFile> received_files_;
   std::atomic<int> exit_code_{0};
   LoopMeter health_meter_;
   ProcessSampler sampler_;

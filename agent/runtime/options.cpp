@@ -116,6 +116,12 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
   std::string record;
   app.add_option("--record-dataset", record,
                  "write every frame and state to DIR in the ASL/EuRoC layout (docs/datasets.md)");
+  app.add_option("--controllers", o.controllers_dir,
+                 "the servoing controllers pan.json, tilt.json, heading.json (docs/fuzzy.md) "
+                 "(default: the build's resources/controllers)");
+  app.add_option("--state-rate", o.state_rate_hz, "VehicleState messages per second")
+      ->check(finite_in(1, 100))
+      ->capture_default_str();
   app.add_flag("--progress", o.progress,
                "show progress (frames, rate, time left) even when stderr is not a terminal");
 
@@ -153,6 +159,7 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
     return out;
   }
   if (o.scenarios_dir.empty()) o.scenarios_dir = VIREO_SCENARIO_DIR;
+  if (o.controllers_dir.empty()) o.controllers_dir = VIREO_CONTROLLERS_DIR;
   if (!gen_key.empty()) {
     o.gen_key = gen_key;
   } else if (!o.no_link && o.key_file.empty()) {

@@ -25,6 +25,9 @@ struct AgentOptions {
   std::optional<std::uint64_t> seed;  ///< --source sim: overrides the scenario's seed
   std::optional<std::filesystem::path> record_dataset;
   bool progress = false;  ///< force the progress line (default: on a terminal with --speed max)
+  std::filesystem::path
+      controllers_dir;        ///< pan.json, tilt.json, heading.json; default: the build's
+  double state_rate_hz = 20;  ///< VehicleState messages per second
 
   std::string listen = "0.0.0.0:47800";
   std::vector<std::string> gs;  ///< ground stations to push to without waiting to hear them

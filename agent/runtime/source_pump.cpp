@@ -63,6 +63,7 @@ void SourcePump::run() {
     source = std::make_unique<io::PacedSource>(std::move(source));
   }
   actuators_ = source->actuators();
+  if (on_open) on_open(*source);
   log_("source " + source->description() + ": " + std::to_string(source->cameras().size()) +
        " cameras" + (config_.realtime ? ", real time" : ", as fast as possible"));
   const int code = pump(*source);

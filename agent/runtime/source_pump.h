@@ -55,6 +55,8 @@ class SourcePump {
 
   /// Consumers of every event (set before start()).
   std::function<void(const io::Event&)> on_event;
+  /// Called once the source exists, before its first event (set before start()).
+  std::function<void(const io::FrameSource&)> on_open;
 
   void start();
   /// Asks the thread to stop after the current event and joins it.

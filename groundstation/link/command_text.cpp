@@ -3,12 +3,8 @@
 namespace vireo::gslink {
 
 QString command_kind_name(protocol::CommandKind kind) {
-  switch (kind) {
-    case protocol::CommandKind::set_health_rate:
-      return QStringLiteral("set_health_rate");
-    case protocol::CommandKind::reset_link_stats:
-      return QStringLiteral("reset_link_stats");
-  }
+  const QString name = QString::fromLatin1(protocol::to_string(kind));
+  if (name != QLatin1String("unknown")) return name;
   return QStringLiteral("command kind %1").arg(static_cast<int>(kind));
 }
 

@@ -1,3 +1,4 @@
 vireo_library(protocol
   SOURCES auth.cpp chunking.cpp codec.cpp commands.cpp frame.cpp replay.cpp stats.cpp
+          thumbnail.cpp
   PRIVATE_DEPS OpenSSL::Crypto)

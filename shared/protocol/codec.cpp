@@ -14,6 +14,24 @@ const char* to_string(MessageType t) {
       return "command_ack";
     case MessageType::chunk:
       return "chunk";
+    case MessageType::vehicle_state:
+      return "vehicle_state";
+  }
+  return "unknown";
+}
+
+const char* to_string(CommandKind k) {
+  switch (k) {
+    case CommandKind::set_health_rate:
+      return "set_health_rate";
+    case CommandKind::reset_link_stats:
+      return "reset_link_stats";
+    case CommandKind::set_thumbnails:
+      return "set_thumbnails";
+    case CommandKind::set_controller:
+      return "set_controller";
+    case CommandKind::rollback_controller:
+      return "rollback_controller";
   }
   return "unknown";
 }
@@ -97,6 +115,8 @@ Result<Message, DropReason> decode_payload(MessageType type,
       return decode_as<CommandAck>(payload);
     case MessageType::chunk:
       return decode_as<Chunk>(payload);
+    case MessageType::vehicle_state:
+      return decode_as<VehicleState>(payload);
   }
   return DropReason::unknown_type;
 }

@@ -53,6 +53,8 @@ namespace vireo::protocol {
 template <class T>
 std::vector<std::uint8_t> encode_struct(const T& value) {
   std::vector<std::uint8_t> out;
+  // Also keeps GCC 12 from a false stringop-overflow warning on growing an empty vector.
+  out.reserve(64);
   Writer w(out);
   w.put(value);
   return out;

@@ -11,7 +11,7 @@
 
 namespace vireo::protocol {
 
-inline constexpr std::uint8_t kProtocolVersion = 1;
+inline constexpr std::uint8_t kProtocolVersion = 2;
 /// Largest datagram either side sends or accepts (no IP fragmentation on a 1500-byte MTU).
 inline constexpr std::size_t kMaxDatagramBytes = 1400;
 /// Largest slice of a chunked transfer carried by one Chunk message.
@@ -23,6 +23,7 @@ enum class MessageType : std::uint8_t {
   command = 3,
   command_ack = 4,
   chunk = 5,
+  vehicle_state = 6,
 };
 
 /// Who sent a datagram. Replay state is kept per (role, vehicle id).
@@ -31,11 +32,16 @@ enum class Role : std::uint8_t { agent = 1, ground_station = 2, probe = 3 };
 enum class CommandKind : std::uint8_t {
   set_health_rate = 1,   ///< body: SetHealthRate
   reset_link_stats = 2,  ///< body: empty
+  set_thumbnails = 3,    ///< body: SetThumbnails
+  set_controller = 4,  ///< body: SetController (the definition came as a controller_json transfer)
+  rollback_controller = 5,  ///< body: RollbackController
 };
 
 enum class AckResult : std::uint8_t { applied = 1, rejected = 2 };
 
-enum class ContentKind : std::uint8_t { blob = 1, thumbnail_jpeg = 2 };
+/// What a chunked transfer carries: thumbnail_jpeg = ThumbnailInfo then the JPEG (thumbnail.h);
+/// controller_json = a controller definition file (docs/fuzzy.md), UTF-8.
+enum class ContentKind : std::uint8_t { blob = 1, thumbnail_jpeg = 2, controller_json = 3 };
 
 // Field descriptors: `v(name, member, unit, description)`; `bound` caps strings (bytes) and lists
 // (entries) so a decoder never allocates more than the schema allows.
@@ -129,6 +135,57 @@ struct LinkCounters {
   bool operator==(const LinkCounters&) const = default;
 };
 
+/// One camera of the agent's source.
+struct CameraDesc {
+  std::string name;
+  std::uint16_t width = 0;
+  std::uint16_t height = 0;
+  float rate_hz = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("name", bounded(name, 24), "", "dataset folder name: cam_omni, cam_left, cam_track, ...");
+    v("width", width, "px", "full-resolution width");
+    v("height", height, "px", "full-resolution height");
+    v("rate_hz", rate_hz, "Hz", "nominal frame rate; 0 = unknown");
+  }
+  bool operator==(const CameraDesc&) const = default;
+};
+
+/// What the agent streams as thumbnails (also the body of CommandKind::set_thumbnails).
+struct SetThumbnails {
+  std::string camera = "cam_omni";
+  std::uint16_t max_width = 320;
+  std::uint8_t quality = 70;
+  float rate_hz = 10;
+
+  template <class V>
+  void visit(V& v) {
+    v("camera", bounded(camera, 24), "", "camera to stream (a CameraDesc name)");
+    v("max_width", max_width, "px", "thumbnail width, 16..4096; never above the camera's width");
+    v("quality", quality, "", "JPEG quality, 1..100");
+    v("rate_hz", rate_hz, "Hz", "thumbnails per second (wall clock), 0..30; 0 = off");
+  }
+  bool operator==(const SetThumbnails&) const = default;
+};
+
+/// The controller one slot of the agent runs.
+struct ControllerStatus {
+  std::string slot;
+  std::uint64_t version = 0;
+  std::vector<std::uint8_t> sha256;
+  std::uint8_t history = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("slot", bounded(slot, 16), "", "pan, tilt or heading");
+    v("version", version, "", "definition version running");
+    v("sha256", bounded(sha256, 32), "", "SHA-256 of the file it was loaded from");
+    v("history", history, "", "versions held for rollback");
+  }
+  bool operator==(const ControllerStatus&) const = default;
+};
+
 /// Agent health, 10 Hz by default.
 struct AgentHealth {
   static constexpr MessageType kType = MessageType::agent_health;
@@ -139,6 +196,10 @@ struct AgentHealth {
   std::uint32_t commands_applied = 0;
   std::vector<LoopStat> loops;
   LinkCounters link;
+  std::string source;
+  std::vector<CameraDesc> cameras;
+  SetThumbnails thumbnails;
+  std::vector<ControllerStatus> controllers;
 
   template <class V>
   void visit(V& v) {
@@ -149,6 +210,12 @@ struct AgentHealth {
     v("commands_applied", commands_applied, "", "commands applied since start");
     v("loops", bounded(loops, 16), "", "the agent's loops");
     v("link", link, "", "the agent's view of the link from the receiver of this message");
+    v("source", bounded(source, 64), "",
+      "where frames come from: sim:manual (seed 1), dataset:DIR; "
+      "empty = none");
+    v("cameras", bounded(cameras, 6), "", "the source's cameras");
+    v("thumbnails", thumbnails, "", "the thumbnail stream now");
+    v("controllers", bounded(controllers, 4), "", "the fuzzy controllers running");
   }
   bool operator==(const AgentHealth&) const = default;
 };
@@ -180,6 +247,35 @@ struct SetHealthRate {
     v("rate_hz", rate_hz, "Hz", "AgentHealth rate, 1..50");
   }
   bool operator==(const SetHealthRate&) const = default;
+};
+
+/// Body of CommandKind::set_controller: install the definition that arrived as a
+/// controller_json transfer with this SHA-256 (the transfer id is a hint; the hash decides).
+struct SetController {
+  std::string slot;
+  std::uint32_t transfer_id = 0;
+  std::vector<std::uint8_t> sha256;
+
+  template <class V>
+  void visit(V& v) {
+    v("slot", bounded(slot, 16), "", "pan, tilt or heading");
+    v("transfer_id", transfer_id, "", "the sender's transfer that carried the file");
+    v("sha256", bounded(sha256, 32), "", "SHA-256 of the file (32 bytes)");
+  }
+  bool operator==(const SetController&) const = default;
+};
+
+/// Body of CommandKind::rollback_controller: run an earlier version again.
+struct RollbackController {
+  std::string slot;
+  std::uint64_t version = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("slot", bounded(slot, 16), "", "pan, tilt or heading");
+    v("version", version, "", "a version the slot still holds (ControllerStatus.history)");
+  }
+  bool operator==(const RollbackController&) const = default;
 };
 
 /// The agent's answer to a Command, sent once per copy of the command received.
@@ -220,23 +316,98 @@ struct Chunk {
   bool operator==(const Chunk&) const = default;
 };
 
-using Message = std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk>;
+/// A vehicle state: attitude, position, velocity (world NED, body FRD, Euler ZYX).
+struct StateEstimate {
+  std::uint8_t valid = 0;
+  float roll_rad = 0, pitch_rad = 0, yaw_rad = 0;
+  float north_m = 0, east_m = 0, down_m = 0;
+  float vn_mps = 0, ve_mps = 0, vd_mps = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("valid", valid, "", "1 = the fields below hold a state; 0 = none (all zero)");
+    v("roll_rad", roll_rad, "rad", "roll, Euler ZYX, body FRD in world NED");
+    v("pitch_rad", pitch_rad, "rad", "pitch, Euler ZYX");
+    v("yaw_rad", yaw_rad, "rad", "yaw (heading from north towards east), -pi..pi");
+    v("north_m", north_m, "m", "position north of the home point");
+    v("east_m", east_m, "m", "position east of the home point");
+    v("down_m", down_m, "m", "position down (altitude = -down_m)");
+    v("vn_mps", vn_mps, "m/s", "velocity north");
+    v("ve_mps", ve_mps, "m/s", "velocity east");
+    v("vd_mps", vd_mps, "m/s", "velocity down");
+  }
+  bool operator==(const StateEstimate&) const = default;
+};
+
+/// The vehicle as the agent's source reports it, 20 Hz by default: the onboard IMU/EKF state
+/// (the paper's "IMU values"), the truth when the source knows it (simulator, datasets with
+/// ground truth), and the pan-tilt platform.
+struct VehicleState {
+  static constexpr MessageType kType = MessageType::vehicle_state;
+  std::int64_t stamp_ns = 0;
+  StateEstimate onboard;
+  StateEstimate truth;
+  std::uint8_t pantilt_valid = 0;
+  float pan_rad = 0, tilt_rad = 0;
+  float pan_cmd = 0, tilt_cmd = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("stamp_ns", stamp_ns, "ns", "source time of the newest sample included");
+    v("onboard", onboard, "", "the vehicle's own IMU/EKF state");
+    v("truth", truth, "", "ground truth (simulator, datasets that have it); valid = 0 otherwise");
+    v("pantilt_valid", pantilt_valid, "", "1 = the platform fields below are known");
+    v("pan_rad", pan_rad, "rad", "platform pan, positive right");
+    v("tilt_rad", tilt_rad, "rad", "platform tilt, positive down");
+    v("pan_cmd", pan_cmd, "", "last pan servo command, 0..255");
+    v("tilt_cmd", tilt_cmd, "", "last tilt servo command, 0..255");
+  }
+  bool operator==(const VehicleState&) const = default;
+};
+
+/// What precedes the JPEG in a thumbnail_jpeg transfer (protocol/thumbnail.h).
+struct ThumbnailInfo {
+  std::string camera;
+  std::uint64_t frame_sequence = 0;
+  std::int64_t stamp_ns = 0;
+  std::uint16_t full_width = 0, full_height = 0;
+  std::uint16_t width = 0, height = 0;
+  std::uint32_t encode_us = 0;
+  std::uint32_t jpeg_bytes = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("camera", bounded(camera, 24), "", "CameraDesc name");
+    v("frame_sequence", frame_sequence, "", "frame number of that camera in the source");
+    v("stamp_ns", stamp_ns, "ns", "source time of the frame (what a template selection names)");
+    v("full_width", full_width, "px", "the frame's width (selections are in these pixels)");
+    v("full_height", full_height, "px", "the frame's height");
+    v("width", width, "px", "the thumbnail's width");
+    v("height", height, "px", "the thumbnail's height");
+    v("encode_us", encode_us, "us", "time from the frame reaching telemetry to this being sent");
+    v("jpeg_bytes", jpeg_bytes, "B", "size of the JPEG that follows");
+  }
+  bool operator==(const ThumbnailInfo&) const = default;
+};
+
+using Message = std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState>;
 
 /// Enum values a decoder accepts; anything else is a malformed payload.
 constexpr bool is_known(Role r) {
   return r >= Role::agent && r <= Role::probe;
 }
 constexpr bool is_known(CommandKind k) {
-  return k >= CommandKind::set_health_rate && k <= CommandKind::reset_link_stats;
+  return k >= CommandKind::set_health_rate && k <= CommandKind::rollback_controller;
 }
 constexpr bool is_known(AckResult r) {
   return r == AckResult::applied || r == AckResult::rejected;
 }
 constexpr bool is_known(ContentKind c) {
-  return c == ContentKind::blob || c == ContentKind::thumbnail_jpeg;
+  return c >= ContentKind::blob && c <= ContentKind::controller_json;
 }
 
 const char* to_string(MessageType t);
+const char* to_string(CommandKind k);
 const char* to_string(Role r);
 
 }  // namespace vireo::protocol

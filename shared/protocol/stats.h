@@ -12,7 +12,7 @@
 
 namespace vireo::protocol {
 
-inline constexpr int kMessageTypeSlots = 6;  ///< MessageType values 1..5, index 0 unused
+inline constexpr int kMessageTypeSlots = 7;  ///< MessageType values 1..6, index 0 unused
 
 /// Everything a link panel shows. Not thread-safe; snapshot() copies out.
 class LinkStats {

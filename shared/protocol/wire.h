@@ -81,6 +81,8 @@ class Reader {
   /// False once anything was out of bounds or invalid; later reads are no-ops.
   bool ok() const { return ok_; }
   bool at_end() const { return pos_ == in_.size(); }
+  /// Bytes consumed so far.
+  std::size_t position() const { return pos_; }
   const char* failed_field() const { return failed_field_; }
 
   template <class T>

@@ -118,6 +118,39 @@ const char* name_of<SetHealthRate>() {
   return "SetHealthRate";
 }
 
+template <>
+const char* name_of<VehicleState>() {
+  return "VehicleState";
+}
+template <>
+const char* name_of<CameraDesc>() {
+  return "CameraDesc";
+}
+template <>
+const char* name_of<SetThumbnails>() {
+  return "SetThumbnails";
+}
+template <>
+const char* name_of<ControllerStatus>() {
+  return "ControllerStatus";
+}
+template <>
+const char* name_of<SetController>() {
+  return "SetController";
+}
+template <>
+const char* name_of<RollbackController>() {
+  return "RollbackController";
+}
+template <>
+const char* name_of<StateEstimate>() {
+  return "StateEstimate";
+}
+template <>
+const char* name_of<ThumbnailInfo>() {
+  return "ThumbnailInfo";
+}
+
 template <class T>
 std::string DocVisitor::struct_name() {
   return name_of<T>();
@@ -151,11 +184,19 @@ std::string schema_markdown() {
   message<Command>(os);
   message<CommandAck>(os);
   message<Chunk>(os);
+  message<VehicleState>(os);
   os << "## Nested structures\n\n";
   table<LinkCounters>(os, "");
   table<LoopStat>(os, "");
   table<ReasonCount>(os, "");
+  table<StateEstimate>(os, "");
+  table<CameraDesc>(os, "");
+  table<ControllerStatus>(os, "");
   table<SetHealthRate>(os, " (body of command `set_health_rate`)");
+  table<SetThumbnails>(os, " (body of command `set_thumbnails`; also in AgentHealth)");
+  table<SetController>(os, " (body of command `set_controller`)");
+  table<RollbackController>(os, " (body of command `rollback_controller`)");
+  table<ThumbnailInfo>(os, " (start of a `thumbnail_jpeg` transfer; the JPEG follows)");
   os << "## Drop reasons\n\n| code | name |\n|---|---|\n";
   for (int r = 1; r <= kDropReasonCount; ++r) {
     os << "| " << r << " | `" << to_string(static_cast<DropReason>(r)) << "` |\n";

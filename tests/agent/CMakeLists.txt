@@ -15,3 +15,10 @@ vireo_test(vireo-test-agent-process SOURCES agent_process_test.cpp
 # Issue 2's fuzz bar: 100,000+ bad datagrams at a running agent.
 vireo_test(vireo-test-agent-fuzz-bar SOURCES fuzz_bar_test.cpp
            DEPS vireo_agent_test_support LABELS integration)
+# Telemetry (vehicle state, thumbnails) and live controller tuning against the real agent.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+vireo_test(vireo-test-agent-telemetry SOURCES telemetry_test.cpp
+           DEPS vireo_agent_test_support vireo::control opencv_core opencv_imgcodecs
+           LABELS integration)
+target_compile_definitions(vireo-test-agent-telemetry
+  PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")

@@ -37,6 +37,9 @@ using namespace vireo;
 using namespace vireo::protocol;
 using namespace vireo::testing;
 using Bytes = std::vector<std::uint8_t>;
+// The first values this protocol version does not know (the blast must use unknown ones).
+constexpr int kFirstUnknownKind = static_cast<int>(CommandKind::rollback_controller) + 1;
+constexpr std::uint8_t kFirstUnknownType = static_cast<std::uint8_t>(MessageType::vehicle_state) + 1;
 
 constexpr int kForeignDatagrams = 100'000;  // from the blaster's socket
 constexpr int kFromGroundStation = 5'000;   // replays and garbage from the ground station's socket
@@ -153,7 +156,8 @@ class Mutator {
       }
       case wrong_version: {
         Bytes d = sealed(right_, Role::ground_station);
-        static const std::uint8_t versions[] = {0, 2, 3, 0x7f, 0xff};
+        static const std::uint8_t versions[] = {0, 1, 3, 0x7f, 0xff};  // never kProtocolVersion
+        static_assert(kProtocolVersion == 2, "pick wrong versions around the current one");
         d[2] = versions[uniform(0, 4)];
         retag(d);  // only the version is wrong
         return d;
@@ -168,7 +172,7 @@ class Mutator {
       }
       case unknown_type: {
         Bytes d = sealed(right_, Role::ground_station);
-        static const std::uint8_t types[] = {0, 6, 7, 0x80, 0xff};
+        static const std::uint8_t types[] = {0, kFirstUnknownType, 8, 0x80, 0xff};
         d[3] = types[uniform(0, 4)];
         retag(d);
         return d;
@@ -278,7 +282,7 @@ class Mutator {
         payload.push_back(static_cast<std::uint8_t>(rng_()));
         break;
       default:
-        m = Command{1, 1, static_cast<CommandKind>(uniform(3, 255)), {}};
+        m = Command{1, 1, static_cast<CommandKind>(uniform(kFirstUnknownKind, 255)), {}};
         payload = encode_payload(m);
         break;
     }

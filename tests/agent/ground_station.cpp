@@ -52,7 +52,15 @@ GroundStation::GroundStation(const link::Endpoint& agent, const Key& key) {
         std::lock_guard lock(mutex_);
         health_.push_back({link::steady_now_ns(), *h});
         changed_.notify_all();
+      } else if (const auto* v = std::get_if<VehicleState>(&in.message)) {
+        std::lock_guard lock(mutex_);
+        states_.push_back(*v);
       }
+    };
+    link_->on_transfer = [this](const link::Endpoint&, Transfer t) {
+      if (t.content != ContentKind::thumbnail_jpeg) return;
+      std::lock_guard lock(mutex_);
+      thumbnails_.push_back(std::move(t.data));
     };
     link_->on_command_outcome = [this](const CommandOutcome& o) {
       std::lock_guard lock(mutex_);
@@ -125,6 +133,20 @@ std::optional<AgentHealth> GroundStation::last_health() const {
   std::lock_guard lock(mutex_);
   if (health_.empty()) return std::nullopt;
   return health_.back().health;
+}
+
+std::vector<VehicleState> GroundStation::vehicle_states() const {
+  std::lock_guard lock(mutex_);
+  return states_;
+}
+
+std::vector<std::vector<std::uint8_t>> GroundStation::thumbnails() const {
+  std::lock_guard lock(mutex_);
+  return thumbnails_;
+}
+
+std::uint32_t GroundStation::send_transfer(ContentKind content, std::vector<std::uint8_t> data) {
+  return call([&](link::Link& l) { return l.broadcast_transfer(content, data); });
 }
 
 std::vector<std::vector<std::uint8_t>> GroundStation::sent() const {

@@ -72,6 +72,13 @@ class GroundStation {
     }
   }
 
+  /// Every VehicleState received, in arrival order.
+  std::vector<protocol::VehicleState> vehicle_states() const;
+  /// Every completed thumbnail_jpeg transfer's bytes, in arrival order.
+  std::vector<std::vector<std::uint8_t>> thumbnails() const;
+  /// Sends a chunked transfer to the agent; returns its transfer id.
+  std::uint32_t send_transfer(protocol::ContentKind content, std::vector<std::uint8_t> data);
+
   /// Stops the link (its socket closes); the object stays usable for queries.
   void stop();
   /// Datagrams this end's socket sent, the link's and inject()'s.
@@ -93,6 +100,8 @@ class GroundStation {
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::vector<HealthSample> health_;
+  std::vector<protocol::VehicleState> states_;
+  std::vector<std::vector<std::uint8_t>> thumbnails_;
   std::vector<std::vector<std::uint8_t>> sent_;
   std::vector<protocol::CommandOutcome> outcomes_;
 };

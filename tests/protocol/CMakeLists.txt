@@ -6,3 +6,4 @@ vireo_test(protocol_chunking_test SOURCES chunking_test.cpp DEPS vireo::protocol
 vireo_test(protocol_commands_test SOURCES commands_test.cpp DEPS vireo::protocol LABELS unit)
 vireo_test(protocol_stats_test SOURCES stats_test.cpp DEPS vireo::protocol LABELS unit)
 vireo_test(protocol_fuzz_test SOURCES fuzz_test.cpp DEPS vireo::protocol LABELS unit)
+vireo_test(protocol_thumbnail_test SOURCES thumbnail_test.cpp DEPS vireo::protocol LABELS unit)

@@ -52,8 +52,10 @@ using testing::RandomFiller;
 
 template <class T>
 class CodecRoundTrip : public ::testing::Test {};
-using Structs = ::testing::Types<Heartbeat, AgentHealth, Command, CommandAck, Chunk, LoopStat,
-                                 ReasonCount, LinkCounters, SetHealthRate>;
+using Structs = ::testing::Types<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState,
+                                 LoopStat, ReasonCount, LinkCounters, SetHealthRate, CameraDesc,
+                                 SetThumbnails, ControllerStatus, SetController, RollbackController,
+                                 StateEstimate, ThumbnailInfo>;
 TYPED_TEST_SUITE(CodecRoundTrip, Structs);
 
 constexpr int kInstances = 3000;
@@ -133,8 +135,8 @@ TYPED_TEST(CodecEnums, EveryEnumValueOutsideTheKnownOnesFails) {
 
 template <class T>
 class CodecBounds : public ::testing::Test {};
-using WithBounds =
-    ::testing::Types<AgentHealth, Command, CommandAck, Chunk, LoopStat, LinkCounters>;
+using WithBounds = ::testing::Types<AgentHealth, Command, CommandAck, Chunk, LoopStat, LinkCounters,
+                                    SetThumbnails, SetController, ThumbnailInfo>;
 TYPED_TEST_SUITE(CodecBounds, WithBounds);
 
 TYPED_TEST(CodecBounds, LengthOverTheBoundFailsWithoutAllocatingIt) {
@@ -216,9 +218,9 @@ TEST(Codec, EveryMessageTypeDecodesByItsTypeCode) {
   std::mt19937_64 rng(3);
   const Message messages[] = {
       random_value<Heartbeat>(rng, false), random_value<AgentHealth>(rng, false),
-      random_value<Command>(rng, false), random_value<CommandAck>(rng, false),
-      random_value<Chunk>(rng, false)};
-  static_assert(std::variant_size_v<Message> == 5, "a new message type needs a line above");
+      random_value<Command>(rng, false),   random_value<CommandAck>(rng, false),
+      random_value<Chunk>(rng, false),     random_value<VehicleState>(rng, false)};
+  static_assert(std::variant_size_v<Message> == 6, "a new message type needs a line above");
   for (const Message& m : messages) {
     const auto bytes = encode_payload(m);
     auto decoded = decode_payload(type_of(m), bytes);
@@ -227,7 +229,7 @@ TEST(Codec, EveryMessageTypeDecodesByItsTypeCode) {
     EXPECT_EQ(*decoded, m);
     EXPECT_STRNE(to_string(type_of(m)), "unknown");
   }
-  for (int raw : {0, 6, 7, 200, 255}) {
+  for (int raw : {0, 7, 8, 200, 255}) {
     auto r = decode_payload(static_cast<MessageType>(raw), encode_payload(messages[0]));
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error(), DropReason::unknown_type) << raw;
@@ -286,7 +288,7 @@ TEST(Frame, HeaderLayoutIsTheDocumentedOne) {
   std::vector<std::uint8_t> d;
   seal(h, payload, auth, d);
   const std::vector<std::uint8_t> header(d.begin(), d.begin() + kHeaderBytes);
-  const std::vector<std::uint8_t> expected = {'V',  'R',  1,    5,    0x01, 0x02, 3,    0,    3,
+  const std::vector<std::uint8_t> expected = {'V',  'R',  2,    5,    0x01, 0x02, 3,    0,    3,
                                               0,    0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09, 0x0a,
                                               0x0b, 0x0c, 0x0d, 0x0e, 0x0f, 0x10, 0x11, 0x12};
   EXPECT_EQ(header, expected);

@@ -18,7 +18,7 @@ namespace {
 using testing::random_value;
 
 Message random_message(std::mt19937_64& rng) {
-  switch (rng() % 5) {
+  switch (rng() % 6) {
     case 0:
       return random_value<Heartbeat>(rng);
     case 1:
@@ -27,6 +27,8 @@ Message random_message(std::mt19937_64& rng) {
       return random_value<Command>(rng);
     case 3:
       return random_value<CommandAck>(rng);
+    case 4:
+      return random_value<VehicleState>(rng);
     default:
       return random_value<Chunk>(rng);
   }
