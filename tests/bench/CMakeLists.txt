@@ -23,3 +23,12 @@ target_compile_definitions(vireo-bench-fuzzy PRIVATE
 add_executable(vireo-bench-sim sim_bench.cpp)
 target_link_libraries(vireo-bench-sim PRIVATE vireo_options vireo::sim vireo::io opencv_imgproc
                                               benchmark::benchmark)
+
+# Vision loops: one file each, so they can be changed independently.
+include(tracking.cmake)
+
+# One control tick: the three fuzzy controllers of the servoing loop (bar: <= 5 us).
+add_executable(vireo-bench-control control_bench.cpp)
+target_link_libraries(vireo-bench-control PRIVATE vireo_options vireo::control benchmark::benchmark)
+target_compile_definitions(vireo-bench-control PRIVATE
+  VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")

@@ -1,0 +1,85 @@
+#include "control/servoing.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "geometry/frames.h"
+
+namespace vireo::control {
+namespace {
+
+// One controller with inputs (err, derr) and one output; 0 when no rule fired (NaN out).
+double run(const fuzzy::Controller& c, double err, double derr) {
+  const std::array<double, 2> in{err, derr};
+  std::array<double, 1> out{0};
+  c.evaluate(in, out);
+  return std::isfinite(out[0]) ? out[0] : 0.0;
+}
+
+}  // namespace
+
+Servoing::Servoing(const ControllerSet& controllers, ServoConfig config, double pan_cmd,
+                   double tilt_cmd)
+    : controllers_(controllers), config_(config), pan_cmd_(pan_cmd), tilt_cmd_(tilt_cmd) {}
+
+void Servoing::set_heading_enabled(bool on) {
+  config_.heading_enabled = on;
+  if (!on) heading_cmd_rad_.reset();
+}
+
+void Servoing::reset() {
+  last_err_.reset();
+  heading_cmd_rad_.reset();
+}
+
+ServoTick Servoing::tick(std::optional<std::pair<double, double>> target_px,
+                         double vehicle_yaw_rad) {
+  ServoTick t;
+  const auto pan = controllers_.snapshot("pan");
+  const auto tilt = controllers_.snapshot("tilt");
+  const auto heading = controllers_.snapshot("heading");
+  t.pan_version = pan->version();
+  t.tilt_version = tilt->version();
+  t.heading_version = heading->version();
+  t.target = target_px.has_value();
+  if (!target_px) {
+    // Hold: nothing moves, the derivative restarts on re-acquisition.
+    last_err_.reset();
+    t.pan_cmd = pan_cmd_;
+    t.tilt_cmd = tilt_cmd_;
+    t.heading_engaged = heading_cmd_rad_.has_value();
+    t.heading_cmd_rad = heading_cmd_rad_;
+    return t;
+  }
+  t.err_u_px = target_px->first - config_.image_width_px / 2;
+  t.err_v_px = target_px->second - config_.image_height_px / 2;
+  if (last_err_) {
+    t.derr_u_px = t.err_u_px - last_err_->first;
+    t.derr_v_px = t.err_v_px - last_err_->second;
+  }
+  last_err_ = {t.err_u_px, t.err_v_px};
+
+  t.pan_move_cnt = run(*pan, t.err_u_px, t.derr_u_px);
+  t.tilt_move_cnt = run(*tilt, t.err_v_px, t.derr_v_px);
+  pan_cmd_ = std::clamp(pan_cmd_ + t.pan_move_cnt, config_.pan_min_cmd, config_.pan_max_cmd);
+  tilt_cmd_ = std::clamp(tilt_cmd_ + t.tilt_move_cnt, config_.tilt_min_cmd, config_.tilt_max_cmd);
+  t.pan_cmd = pan_cmd_;
+  t.tilt_cmd = tilt_cmd_;
+
+  // At a pan limit with the target still beyond it: the vehicle has to turn.
+  const bool at_right = pan_cmd_ >= config_.pan_max_cmd - config_.pan_limit_margin_cmd;
+  const bool at_left = pan_cmd_ <= config_.pan_min_cmd + config_.pan_limit_margin_cmd;
+  t.heading_by_pan_limit = (at_right && t.err_u_px > 0) || (at_left && t.err_u_px < 0);
+  t.heading_engaged = config_.heading_enabled || t.heading_by_pan_limit;
+  if (t.heading_engaged) {
+    t.heading_change_rad = run(*heading, t.err_u_px, t.derr_u_px);
+    heading_cmd_rad_ = geometry::wrap_pi(vehicle_yaw_rad + t.heading_change_rad);
+  }
+  // Leaving the pan limit without the operator's switch hands the yaw back to the pilot.
+  if (!t.heading_engaged) heading_cmd_rad_.reset();
+  t.heading_cmd_rad = heading_cmd_rad_;
+  return t;
+}
+
+}  // namespace vireo::control

@@ -1,0 +1,521 @@
+#include "tracking/tracker.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "tracking/appearance.h"
+#include "tracking/features.h"
+
+namespace vireo::tracking {
+
+const char* to_string(TrackState s) {
+  switch (s) {
+    case TrackState::idle:
+      return "idle";
+    case TrackState::tracking:
+      return "tracking";
+    case TrackState::coasting:
+      return "coasting";
+    case TrackState::lost:
+      return "lost";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
+  return buf;
+}
+
+cv::Rect2d box_around(const cv::Point2d& c, const cv::Size2d& size) {
+  return {c.x - (size.width - 1) / 2, c.y - (size.height - 1) / 2, size.width, size.height};
+}
+
+cv::Point2d centre_of(const cv::Rect2d& b) {
+  return {b.x + (b.width - 1) / 2, b.y + (b.height - 1) / 2};
+}
+
+/// A w x h rectangle centred near `c`, shifted to lie inside the image.
+cv::Rect crop_inside(const cv::Point2d& c, int w, int h, cv::Size image) {
+  w = std::min(w, image.width);
+  h = std::min(h, image.height);
+  const int x = std::clamp(static_cast<int>(std::lround(c.x - w / 2.0)), 0, image.width - w);
+  const int y = std::clamp(static_cast<int>(std::lround(c.y - h / 2.0)), 0, image.height - h);
+  return {x, y, w, h};
+}
+
+/// Median of v (reordered).
+double median(std::vector<double>& v) {
+  assert(!v.empty());
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+}  // namespace
+
+struct Tracker::Impl {
+  TrackerConfig cfg;
+  FeatureParams feature_params;
+  TrackState state = TrackState::idle;
+  TrackResult last;
+  bool have_frame = false;
+  cv::Size image_size;
+
+  // The keyframe: where the current features were seeded, and its patch (the template).
+  cv::Mat kf_grey;
+  cv::Point2d kf_centre;
+  cv::Size2d kf_size;
+  std::vector<cv::Point2f> kf_pts;
+  int kf_seeds = 0;
+  cv::Mat kf_template;
+  cv::Mat first_template;  ///< the operator's selection, kept for re-acquisition
+
+  // Motion.
+  cv::Point2d centre;
+  double scale = 1;  ///< box size relative to kf_size
+  cv::Point2d velocity_px_s{0, 0};
+  int bad_frames = 0;
+  cv::Point2d last_seen;
+  std::int64_t last_seen_ns = 0;
+
+  // Working buffers (kept between frames).
+  cv::Rect kf_crop;
+  std::vector<cv::Mat> kf_pyr, cur_pyr;
+  std::vector<cv::Point2f> prev_pts, next_pts, back_pts, cur_pts, seed_pts;
+  std::vector<unsigned char> status, status_back;
+  std::vector<float> err;
+  std::vector<double> xs, ys, xv, yv, ratios;
+  std::vector<int> good, inliers;
+  cv::Mat patch;
+  FeatureScratch feature_scratch;
+  SearchScratch search_scratch;
+
+  explicit Impl(const TrackerConfig& c) : cfg(c) {
+    feature_params.max_features = c.max_features;
+    feature_params.quality = c.feature_quality;
+    feature_params.min_distance_px = c.min_feature_distance_px;
+    feature_params.min_eigen = c.min_corner_eigen;
+  }
+
+  cv::Size lk_window() const { return {cfg.lk_window_px, cfg.lk_window_px}; }
+
+  cv::Size2d clamp_size(cv::Size2d s) const {
+    const double lo = cfg.min_box_px;
+    s.width = std::clamp(s.width, lo, static_cast<double>(image_size.width));
+    s.height = std::clamp(s.height, lo, static_cast<double>(image_size.height));
+    return s;
+  }
+
+  /// Makes `grey` the keyframe with the box (c, size): keeps the points in `carried` that lie in
+  /// the box and tops them up with new corners. False (nothing changed) when too few features.
+  bool new_keyframe(const cv::Mat& grey, const cv::Point2d& c, const cv::Size2d& size_in,
+                    const std::vector<cv::Point2f>& carried) {
+    const cv::Size2d size = clamp_size(size_in);
+    const cv::Rect2d b = box_around(c, size);
+    seed_pts.clear();  // `carried` may be cur_pts: fill another buffer
+    for (const auto& p : carried) {
+      if (p.x >= b.x && p.y >= b.y && p.x <= b.x + b.width - 1 && p.y <= b.y + b.height - 1) {
+        seed_pts.push_back(p);
+      }
+    }
+    const cv::Rect ib(cvRound(b.x), cvRound(b.y), cvRound(b.width), cvRound(b.height));
+    seed_features(grey, ib, feature_params, seed_pts, feature_scratch);
+    if (static_cast<int>(seed_pts.size()) < cfg.min_track_features) return false;
+    grey.copyTo(kf_grey);
+    kf_centre = c;
+    kf_size = size;
+    std::swap(kf_pts, seed_pts);
+    kf_seeds = static_cast<int>(kf_pts.size());
+    sample_patch(grey, c, 1.0, cv::Size(cvRound(size.width), cvRound(size.height)), kf_template);
+    kf_crop = cv::Rect();  // pyramid cache invalid
+    centre = c;
+    scale = 1;
+    return true;
+  }
+
+  struct Measure {
+    bool ok = false;
+    cv::Point2d centre;
+    double scale = 1;
+    int inliers = 0;
+    double zncc = 0;
+    std::string reason;
+  };
+
+  /// LK from the keyframe to `grey`, starting from the predicted centre and scale.
+  Measure lk_step(const cv::Mat& grey, const cv::Point2d& c_pred, double s_pred) {
+    Measure m;
+    if (kf_pts.empty()) {
+      m.reason = "no features";
+      return m;
+    }
+    // Both crops have the same size (calcOpticalFlowPyrLK needs that); multiples of 16 keep the
+    // keyframe pyramid cached while the scale drifts a little.
+    const double side_w = std::max(kf_size.width, kf_size.width * s_pred) + 2 * cfg.margin_px;
+    const double side_h = std::max(kf_size.height, kf_size.height * s_pred) + 2 * cfg.margin_px;
+    const int w = (static_cast<int>(std::ceil(side_w)) + 15) / 16 * 16;
+    const int h = (static_cast<int>(std::ceil(side_h)) + 15) / 16 * 16;
+    const cv::Rect kc = crop_inside(kf_centre, w, h, image_size);
+    const cv::Rect cc = crop_inside(c_pred, w, h, image_size);
+    if (kc != kf_crop) {
+      cv::buildOpticalFlowPyramid(kf_grey(kc), kf_pyr, lk_window(), cfg.lk_levels, true);
+      kf_crop = kc;
+    }
+    cv::buildOpticalFlowPyramid(grey(cc), cur_pyr, lk_window(), cfg.lk_levels, true);
+
+    const std::size_t n = kf_pts.size();
+    prev_pts.resize(n);
+    next_pts.resize(n);
+    const cv::Point2f koff(static_cast<float>(kc.x), static_cast<float>(kc.y));
+    const cv::Point2f coff(static_cast<float>(cc.x), static_cast<float>(cc.y));
+    for (std::size_t i = 0; i < n; ++i) {
+      prev_pts[i] = kf_pts[i] - koff;
+      const cv::Point2d d = cv::Point2d(kf_pts[i]) - kf_centre;
+      next_pts[i] = cv::Point2f(c_pred + s_pred * d) - coff;
+    }
+    back_pts = prev_pts;
+    const cv::TermCriteria crit(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, cfg.lk_iterations,
+                                cfg.lk_epsilon_px);
+    cv::calcOpticalFlowPyrLK(kf_pyr, cur_pyr, prev_pts, next_pts, status, err, lk_window(),
+                             cfg.lk_levels, crit, cv::OPTFLOW_USE_INITIAL_FLOW);
+    cv::calcOpticalFlowPyrLK(cur_pyr, kf_pyr, next_pts, back_pts, status_back, err, lk_window(),
+                             cfg.lk_levels, crit, cv::OPTFLOW_USE_INITIAL_FLOW);
+
+    good.clear();
+    const double fb2 = cfg.fb_max_px * cfg.fb_max_px;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!status[i] || !status_back[i]) continue;
+      const cv::Point2f e = back_pts[i] - prev_pts[i];
+      if (e.dot(e) > fb2) continue;
+      const cv::Point2f q = next_pts[i];
+      if (q.x < 0 || q.y < 0 || q.x > cc.width - 1 || q.y > cc.height - 1) continue;
+      good.push_back(static_cast<int>(i));
+    }
+    if (static_cast<int>(good.size()) < cfg.min_track_features) {
+      m.reason = format("%.0f features passed the forward-backward check, need %.0f",
+                        static_cast<double>(good.size()), cfg.min_track_features);
+      drop_features_except(good);
+      return m;
+    }
+
+    // Scale: median ratio of pairwise distances (current / keyframe), over ~5n pairs rather than
+    // all n^2 / 2 (a tenth of the cost at 100 features, the same median in practice).
+    double s = s_pred;
+    if (cfg.estimate_scale) {
+      ratios.clear();
+      for (std::size_t a = 0; a < good.size(); ++a) {
+        for (std::size_t step : {1, 2, 5, 11, 23}) {
+          const std::size_t b = a + step;
+          if (b >= good.size()) break;
+          const cv::Point2f dk = prev_pts[good[a]] - prev_pts[good[b]];
+          const double lk = std::sqrt(dk.dot(dk));
+          if (lk < 4) continue;
+          const cv::Point2f dc = next_pts[good[a]] - next_pts[good[b]];
+          ratios.push_back(std::sqrt(dc.dot(dc)) / lk);
+        }
+      }
+      if (ratios.size() >= 3) {
+        s = std::clamp(median(ratios), s_pred * (1 - cfg.max_scale_step),
+                       s_pred * (1 + cfg.max_scale_step));
+      }
+    }
+
+    // Each feature votes for the centre; median, then the mean of the votes near it.
+    xs.clear();
+    ys.clear();
+    for (int i : good) {
+      const cv::Point2d d = cv::Point2d(kf_pts[i]) - kf_centre;
+      xs.push_back(next_pts[i].x + cc.x - s * d.x);
+      ys.push_back(next_pts[i].y + cc.y - s * d.y);
+    }
+    xv = xs;  // median() reorders
+    yv = ys;
+    const cv::Point2d med(median(xv), median(yv));
+    cv::Point2d sum(0, 0);
+    inliers.clear();
+    for (std::size_t k = 0; k < good.size(); ++k) {
+      if (std::abs(xs[k] - med.x) <= cfg.outlier_px && std::abs(ys[k] - med.y) <= cfg.outlier_px) {
+        sum += cv::Point2d(xs[k], ys[k]);
+        inliers.push_back(good[k]);
+      }
+    }
+    // Current positions of the inliers, kept for a keyframe change.
+    cur_pts.clear();
+    for (int i : inliers) cur_pts.push_back(next_pts[i] + coff);
+    drop_features_except(inliers);
+    m.inliers = static_cast<int>(inliers.size());
+    if (m.inliers < cfg.min_track_features) {
+      m.reason =
+          format("%.0f features agree on the motion, need %.0f", m.inliers, cfg.min_track_features);
+      return m;
+    }
+    m.centre = sum / static_cast<double>(m.inliers);
+    m.scale = s;
+    sample_patch(grey, m.centre, s * kf_size.width / kf_template.cols, kf_template.size(), patch);
+    m.zncc = zncc(patch, kf_template);
+    if (m.zncc < cfg.track_min_zncc) {
+      m.reason = format("appearance %.2f < %.2f", m.zncc, cfg.track_min_zncc);
+      return m;
+    }
+    m.ok = true;
+    return m;
+  }
+
+  /// Keeps only kf_pts[keep[...]] (keep is increasing).
+  void drop_features_except(const std::vector<int>& keep) {
+    std::size_t j = 0;
+    for (int i : keep) kf_pts[j++] = kf_pts[i];
+    kf_pts.resize(j);
+  }
+
+  TrackResult result(std::int64_t stamp_ns, std::uint64_t id, int features, double score,
+                     std::string reason) const {
+    TrackResult r;
+    r.state = state;
+    r.stamp_ns = stamp_ns;
+    r.frame_id = id;
+    r.centre_px = state == TrackState::lost ? last_seen : centre;
+    r.box_px = box_around(r.centre_px, clamp_size(kf_size * scale));
+    r.features = features;
+    r.match_score = score;
+    r.reason = std::move(reason);
+    return r;
+  }
+
+  void track(const cv::Mat& grey, std::int64_t stamp_ns, std::uint64_t id) {
+    assert(grey.type() == CV_8UC1 && grey.size() == image_size);
+    double dt_s = (stamp_ns - last.stamp_ns) * 1e-9;
+    if (!(dt_s > 0)) dt_s = 1.0 / 30;
+    if (state == TrackState::lost) {
+      reacquire(grey, stamp_ns, id);
+      return;
+    }
+    const cv::Point2d c_pred = centre + velocity_px_s * dt_s;
+    Measure m = lk_step(grey, c_pred, scale);
+    if (m.ok) {
+      const cv::Point2d v = (m.centre - centre) / dt_s;
+      // Light smoothing: the prediction only has to bring LK within its reach.
+      velocity_px_s = bad_frames == 0 ? 0.5 * (velocity_px_s + v) : v;
+      centre = m.centre;
+      scale = m.scale;
+      bad_frames = 0;
+      state = TrackState::tracking;
+      last_seen = centre;
+      last_seen_ns = stamp_ns;
+      last = result(stamp_ns, id, m.inliers, m.zncc, "");
+      const bool few = m.inliers < cfg.reseed_fraction * kf_seeds;
+      if (few || m.zncc < cfg.refresh_zncc) {
+        // A new keyframe (template) where the target looks like it does now, so slow changes of
+        // appearance (turning, scale, light) do not end in a loss. Feature count still reported
+        // for this frame.
+        new_keyframe(grey, centre, kf_size * scale, cur_pts);
+      }
+      return;
+    }
+    ++bad_frames;
+    if (bad_frames > cfg.coast_frames) {
+      state = TrackState::lost;
+      velocity_px_s = {0, 0};
+      last = result(stamp_ns, id, m.inliers, m.zncc,
+                    "lost: " + m.reason + format(" for %.0f frames", bad_frames));
+      return;
+    }
+    state = TrackState::coasting;
+    if (cfg.coast_with_velocity) {
+      centre = c_pred;
+    } else {
+      velocity_px_s = {0, 0};
+    }
+    last = result(stamp_ns, id, m.inliers, m.zncc, "coasting: " + m.reason);
+  }
+
+  void reacquire(const cv::Mat& grey, std::int64_t stamp_ns, std::uint64_t id) {
+    const double lost_s = std::max(0.0, (stamp_ns - last_seen_ns) * 1e-9);
+    const double radius = std::min(cfg.search_radius_px + cfg.search_growth_px_per_s * lost_s,
+                                   cfg.search_max_radius_px);
+    SearchHit best;
+    const cv::Mat* best_templ = nullptr;
+    for (const cv::Mat* t : {&kf_template, &first_template}) {
+      const SearchHit h = search_template(grey, *t, last_seen, radius, search_scratch);
+      if (h.score > best.score) {
+        best = h;
+        best_templ = t;
+      }
+    }
+    if (best.score >= cfg.reacquire_zncc && best_templ != nullptr) {
+      const cv::Size2d size(best_templ->cols, best_templ->rows);
+      cur_pts.clear();
+      if (new_keyframe(grey, best.centre_px, size, cur_pts)) {
+        state = TrackState::tracking;
+        velocity_px_s = {0, 0};
+        bad_frames = 0;
+        last_seen = centre;
+        last_seen_ns = stamp_ns;
+        last = result(stamp_ns, id, kf_seeds, best.score, "");
+        return;
+      }
+    }
+    last = result(stamp_ns, id, 0, std::max(0.0, best.score),
+                  format("lost for %.1f s: best match %.2f < %.2f within %.0f px", lost_s,
+                         std::max(0.0, best.score), cfg.reacquire_zncc, radius));
+  }
+};
+
+Tracker::Tracker(const TrackerConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Tracker::~Tracker() = default;
+Tracker::Tracker(Tracker&&) noexcept = default;
+Tracker& Tracker::operator=(Tracker&&) noexcept = default;
+
+TrackState Tracker::state() const {
+  return impl_->state;
+}
+const TrackResult& Tracker::last() const {
+  return impl_->last;
+}
+const TrackerConfig& Tracker::config() const {
+  return impl_->cfg;
+}
+
+void Tracker::release() {
+  auto fresh = std::make_unique<Impl>(impl_->cfg);
+  impl_ = std::move(fresh);
+}
+
+Selection Tracker::select_at_stamp(const FrameRing& ring, const cv::Rect2d& box_px,
+                                   std::int64_t stamp_ns) {
+  if (ring.empty()) {
+    Selection s;
+    s.box_px = box_px;
+    s.reason = "no frames yet";
+    return s;
+  }
+  const auto i = ring.find_stamp(stamp_ns, impl_->cfg.stamp_tolerance_ns);
+  if (!i) {
+    Selection s;
+    s.box_px = box_px;
+    s.reason =
+        format("no frame at t = %.3f s in the ring (it holds %.3f .. %.3f s)", stamp_ns * 1e-9,
+               ring.oldest().stamp_ns * 1e-9, ring.newest().stamp_ns * 1e-9);
+    return s;
+  }
+  return select(ring, box_px, ring.at(*i).frame_id);
+}
+
+Selection Tracker::select(const FrameRing& ring, const cv::Rect2d& box_px, std::uint64_t frame_id) {
+  const TrackerConfig& cfg = impl_->cfg;
+  Selection s;
+  s.box_px = box_px;
+  s.template_frame_id = frame_id;
+  const auto idx = ring.find_id(frame_id);
+  if (!idx) {
+    s.reason = ring.empty() ? "no frames yet"
+                            : format("frame %.0f is not in the ring (it holds %.0f .. %.0f)",
+                                     static_cast<double>(frame_id),
+                                     static_cast<double>(ring.oldest().frame_id),
+                                     static_cast<double>(ring.newest().frame_id));
+    return s;
+  }
+  const RingFrame& f = ring.at(*idx);
+  const cv::Rect2d image(0, 0, f.grey.cols, f.grey.rows);
+  if (!std::isfinite(box_px.x) || !std::isfinite(box_px.y) || !std::isfinite(box_px.width) ||
+      !std::isfinite(box_px.height) || box_px.width <= 0 || box_px.height <= 0) {
+    s.reason = "box has no area";
+    return s;
+  }
+  const cv::Rect2d clipped = box_px & image;
+  if (clipped.area() <= 0) {
+    s.reason = format("box (%.0f, %.0f) is outside the %.0fx%.0f image", box_px.x, box_px.y,
+                      image.width, image.height);
+    return s;
+  }
+  s.box_px = clipped;
+  if (clipped.width < cfg.min_box_px || clipped.height < cfg.min_box_px) {
+    s.reason = format("box %.0fx%.0f px is too small, need at least %.0fx%.0f", clipped.width,
+                      clipped.height, cfg.min_box_px, cfg.min_box_px);
+    return s;
+  }
+  const cv::Rect ib(cvRound(clipped.x), cvRound(clipped.y), cvRound(clipped.width),
+                    cvRound(clipped.height));
+  const cv::Rect ibc = ib & cv::Rect(0, 0, f.grey.cols, f.grey.rows);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(f.grey(ibc), mean, sd);
+  s.texture_grey = sd[0];
+  if (s.texture_grey < cfg.min_texture_grey) {
+    s.reason = format("featureless: texture %.1f grey levels, need %.1f", s.texture_grey,
+                      cfg.min_texture_grey);
+    return s;
+  }
+
+  auto fresh = std::make_unique<Impl>(cfg);
+  Impl& t = *fresh;
+  t.image_size = f.grey.size();
+  std::vector<cv::Point2f> none;
+  const cv::Point2d c = centre_of(clipped);
+  if (!t.new_keyframe(f.grey, c, clipped.size(), none)) {
+    std::vector<cv::Point2f> pts;
+    FeatureScratch scratch;
+    seed_features(f.grey, ibc, t.feature_params, pts, scratch);
+    s.features = static_cast<int>(pts.size());
+    s.reason = format("featureless: %.0f good corners, need %.0f", s.features,
+                      std::max(cfg.min_select_features, cfg.min_track_features));
+    return s;
+  }
+  s.features = t.kf_seeds;
+  if (s.features < cfg.min_select_features) {
+    s.reason =
+        format("featureless: %.0f good corners, need %.0f", s.features, cfg.min_select_features);
+    return s;
+  }
+  t.kf_template.copyTo(t.first_template);
+  t.state = TrackState::tracking;
+  t.last_seen = c;
+  t.last_seen_ns = f.stamp_ns;
+  t.last = t.result(f.stamp_ns, f.frame_id, t.kf_seeds, 1.0, "");
+  // Latency compensation: catch up with the newest frame.
+  for (std::size_t j = *idx + 1; j < ring.size(); ++j) {
+    const RingFrame& g = ring.at(j);
+    if (g.grey.size() != t.image_size) break;
+    t.track(g.grey, g.stamp_ns, g.frame_id);
+    ++s.frames_replayed;
+  }
+  impl_ = std::move(fresh);
+  s.accepted = true;
+  s.result = impl_->last;
+  return s;
+}
+
+TrackResult Tracker::track(const cv::Mat& grey, std::int64_t stamp_ns, std::uint64_t frame_id) {
+  Impl& t = *impl_;
+  if (t.state == TrackState::idle) {
+    TrackResult r;
+    r.stamp_ns = stamp_ns;
+    r.frame_id = frame_id;
+    r.reason = "no template selected";
+    return r;
+  }
+  if (frame_id <= t.last.frame_id) return t.last;
+  if (grey.type() != CV_8UC1 || grey.size() != t.image_size) {
+    // Not the camera the template came from: stop rather than compare unlike images.
+    release();
+    impl_->last.stamp_ns = stamp_ns;
+    impl_->last.frame_id = frame_id;
+    impl_->last.reason = "frame size or type differs from the template's: released";
+    return impl_->last;
+  }
+  t.track(grey, stamp_ns, frame_id);
+  return t.last;
+}
+
+}  // namespace vireo::tracking

@@ -1,0 +1,156 @@
+// The servoing tick: signs, clamping at the platform's limits, hold on target loss without jumps,
+// heading control on the operator's switch and at the pan limit, and live controller swaps.
+#include "control/servoing.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace vireo::control {
+namespace {
+
+std::string read_text(const std::string& name) {
+  std::ifstream in(std::string(VIREO_CONTROLLERS_DIR) + "/" + name);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::unique_ptr<ControllerSet> defaults() {
+  std::map<std::string, std::string> texts;
+  for (auto name : kSlotNames) texts[std::string(name)] = read_text(std::string(name) + ".json");
+  auto set = ControllerSet::create(texts);
+  EXPECT_TRUE(set.ok()) << set.error();
+  return std::move(*set);
+}
+
+using Px = std::pair<double, double>;
+
+TEST(Servoing, TargetRightAndBelowMovesThePlatformRightAndDown) {
+  auto set = defaults();
+  Servoing s(*set, {}, 127.5, 150);
+  const ServoTick t = s.tick(Px{320 + 100, 240 + 80}, 0.0);
+  EXPECT_TRUE(t.target);
+  EXPECT_DOUBLE_EQ(t.err_u_px, 100);
+  EXPECT_DOUBLE_EQ(t.err_v_px, 80);
+  EXPECT_DOUBLE_EQ(t.derr_u_px, 0);  // no history yet: no derivative kick
+  EXPECT_GT(t.pan_move_cnt, 0);
+  EXPECT_GT(t.tilt_move_cnt, 0);
+  EXPECT_DOUBLE_EQ(t.pan_cmd, 127.5 + t.pan_move_cnt);
+  EXPECT_DOUBLE_EQ(t.tilt_cmd, 150 + t.tilt_move_cnt);
+  EXPECT_FALSE(t.heading_engaged);
+  EXPECT_FALSE(t.heading_cmd_rad.has_value());
+  // Mirror image: left and up move the other way by the same amount (the defaults are odd).
+  Servoing m(*set, {}, 127.5, 150);
+  const ServoTick u = m.tick(Px{320 - 100, 240 - 80}, 0.0);
+  EXPECT_NEAR(u.pan_move_cnt, -t.pan_move_cnt, 1e-9);
+  EXPECT_NEAR(u.tilt_move_cnt, -t.tilt_move_cnt, 1e-9);
+  // A centred target leaves the platform where it is.
+  Servoing c(*set, {}, 127.5, 150);
+  const ServoTick z = c.tick(Px{320, 240}, 0.0);
+  EXPECT_NEAR(z.pan_move_cnt, 0, 1e-9);
+  EXPECT_NEAR(z.tilt_move_cnt, 0, 1e-9);
+}
+
+TEST(Servoing, DerivativeIsTheChangeSinceTheLastFrameWithATarget) {
+  auto set = defaults();
+  Servoing s(*set, {}, 127.5, 150);
+  s.tick(Px{340, 250}, 0);
+  const ServoTick t = s.tick(Px{350, 245}, 0);
+  EXPECT_DOUBLE_EQ(t.derr_u_px, 10);
+  EXPECT_DOUBLE_EQ(t.derr_v_px, -5);
+}
+
+TEST(Servoing, LostTargetHoldsEverythingAndRestartsTheDerivative) {
+  auto set = defaults();
+  ServoConfig cfg;
+  cfg.heading_enabled = true;
+  Servoing s(*set, cfg, 127.5, 150);
+  const ServoTick a = s.tick(Px{500, 300}, 0.2);
+  ASSERT_TRUE(a.heading_cmd_rad.has_value());
+  for (int k = 0; k < 30; ++k) {
+    const ServoTick held = s.tick(std::nullopt, 0.3 + 0.01 * k);
+    EXPECT_FALSE(held.target);
+    EXPECT_DOUBLE_EQ(held.pan_cmd, a.pan_cmd);
+    EXPECT_DOUBLE_EQ(held.tilt_cmd, a.tilt_cmd);
+    EXPECT_DOUBLE_EQ(held.pan_move_cnt, 0);
+    ASSERT_TRUE(held.heading_cmd_rad.has_value());
+    EXPECT_DOUBLE_EQ(*held.heading_cmd_rad, *a.heading_cmd_rad);  // no drift while lost
+  }
+  const ServoTick back = s.tick(Px{100, 100}, 0.3);
+  EXPECT_DOUBLE_EQ(back.derr_u_px, 0);
+  EXPECT_DOUBLE_EQ(back.derr_v_px, 0);
+}
+
+TEST(Servoing, CommandsStayInsideThePlatformLimits) {
+  auto set = defaults();
+  ServoConfig cfg;
+  cfg.pan_min_cmd = 20;
+  cfg.pan_max_cmd = 235;
+  cfg.tilt_min_cmd = 100;
+  cfg.tilt_max_cmd = 200;
+  Servoing s(*set, cfg, 230, 195);
+  for (int k = 0; k < 50; ++k) {
+    const ServoTick t = s.tick(Px{639, 479}, 0);
+    EXPECT_LE(t.pan_cmd, 235);
+    EXPECT_LE(t.tilt_cmd, 200);
+  }
+  EXPECT_DOUBLE_EQ(s.pan_cmd(), 235);
+  EXPECT_DOUBLE_EQ(s.tilt_cmd(), 200);
+  for (int k = 0; k < 100; ++k) s.tick(Px{0, 0}, 0);
+  EXPECT_DOUBLE_EQ(s.pan_cmd(), 20);
+  EXPECT_DOUBLE_EQ(s.tilt_cmd(), 100);
+}
+
+TEST(Servoing, HeadingTakesOverAtThePanLimitAndHandsBackWhenOffIt) {
+  auto set = defaults();
+  Servoing s(*set, {}, 254, 150);  // heading switched off by the operator
+  const ServoTick t = s.tick(Px{600, 240}, 1.0);
+  EXPECT_DOUBLE_EQ(t.pan_cmd, 255);
+  EXPECT_TRUE(t.heading_by_pan_limit);
+  EXPECT_TRUE(t.heading_engaged);
+  EXPECT_GT(t.heading_change_rad, 0);  // the target is to the right: turn right
+  ASSERT_TRUE(t.heading_cmd_rad.has_value());
+  EXPECT_NEAR(*t.heading_cmd_rad, 1.0 + t.heading_change_rad, 1e-12);
+  // At the limit but the target now left of centre: pan comes off the limit, yaw goes back.
+  const ServoTick u = s.tick(Px{100, 240}, 1.1);
+  EXPECT_LT(u.pan_cmd, 255);
+  EXPECT_FALSE(u.heading_by_pan_limit);
+  EXPECT_FALSE(u.heading_engaged);
+  EXPECT_FALSE(u.heading_cmd_rad.has_value());
+}
+
+TEST(Servoing, HeadingCommandWrapsAroundPi) {
+  auto set = defaults();
+  ServoConfig cfg;
+  cfg.heading_enabled = true;
+  Servoing s(*set, cfg, 127.5, 150);
+  const ServoTick t = s.tick(Px{620, 240}, M_PI - 0.01);
+  ASSERT_TRUE(t.heading_cmd_rad.has_value());
+  EXPECT_LT(*t.heading_cmd_rad, 0);  // wrapped into (-pi, pi]
+  EXPECT_NEAR(std::remainder(*t.heading_cmd_rad - (M_PI - 0.01 + t.heading_change_rad), 2 * M_PI),
+              0, 1e-12);
+}
+
+TEST(Servoing, ASwappedControllerIsUsedFromTheNextTick) {
+  auto set = defaults();
+  Servoing s(*set, {}, 127.5, 150);
+  const ServoTick before = s.tick(Px{400, 240}, 0);
+  EXPECT_EQ(before.pan_version, 1u);
+  // Version 2 doubles the output range: the same error moves the platform further.
+  std::string text = read_text("pan.json");
+  text.replace(text.find("\"version\": 1"), 12, "\"version\": 2");
+  text.replace(text.find("\"range\": [-20, 20]"), 18, "\"range\": [-40, 40]");
+  auto v = set->install("pan", text);
+  ASSERT_TRUE(v.ok()) << v.error();
+  s.reset();
+  const ServoTick after = s.tick(Px{400, 240}, 0);
+  EXPECT_EQ(after.pan_version, 2u);
+  EXPECT_NEAR(after.pan_move_cnt, 2 * before.pan_move_cnt, 1e-9);
+}
+
+}  // namespace
+}  // namespace vireo::control
