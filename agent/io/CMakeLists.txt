@@ -1,10 +1,11 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 vireo_library(io
-  SOURCES dataset.cpp png.cpp sources.cpp
+  SOURCES dataset.cpp jpeg.cpp png.cpp sources.cpp
   DEPS vireo::sim vireo::camera vireo::geometry vireo::protocol yaml-cpp opencv_core
-  PRIVATE_DEPS PNG::PNG ${CMAKE_DL_LIBS})
+  PRIVATE_DEPS PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
 
 # cv::VideoCapture lives in a plugin loaded on demand (see video_plugin.h): linking OpenCV's videoio
 # into the agent would add ~45 MB of resident library pages to every agent, camera or not.

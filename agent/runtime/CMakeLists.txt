@@ -1,8 +1,8 @@
 vireo_library(runtime
-  SOURCES agent.cpp controller_files.cpp loop_meter.cpp options.cpp process_stats.cpp
-          source_pump.cpp telemetry.cpp
-  DEPS vireo::link vireo::io vireo::control CLI11::CLI11
-  PRIVATE_DEPS opencv_imgcodecs opencv_imgproc)
+  SOURCES agent.cpp controller_files.cpp csv_file.cpp loop_meter.cpp loop_worker.cpp options.cpp
+          process_stats.cpp source_pump.cpp telemetry.cpp tracking_loop.cpp
+  DEPS vireo::link vireo::io vireo::control vireo::tracking CLI11::CLI11
+  PRIVATE_DEPS opencv_imgproc)
 # Where --scenario NAME is looked up unless --scenarios-dir says otherwise.
 target_compile_definitions(vireo_runtime
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"

@@ -195,8 +195,12 @@ int Agent::run() {
           exit_code_ = code;
           request_stop();
         });
-    pump_->on_open = [this](const io::FrameSource& source) { telemetry_.open(source); };
-    pump_->on_event = [this](const io::Event& e) { telemetry_.observe(e); };
+    pump_->on_open = [this](io::FrameSource& source) {
+      telemetry_.open(source);
+      return open_loops(source);
+    };
+    pump_->on_event = [this](const io::Event& e) { dispatch(e); };
+    pump_->on_close = [this] { close_loops(); };
     pump_->start();
     schedule_state();
   }
@@ -268,6 +272,7 @@ void Agent::send_health() {
   h.health_rate_hz = static_cast<float>(health_rate_hz_);
   h.commands_applied = commands_applied_;
   h.loops.push_back(health_meter_.stat(now));
+  if (auto t = tracking_loop()) h.loops.push_back(t->stat(now));
   h.source = telemetry_.source();
   h.cameras = telemetry_.cameras();
   h.thumbnails = telemetry_.thumbnails();
@@ -304,6 +309,29 @@ std::string Agent::apply(const Command& c) {
       if (!c.body.empty()) return "reset_link_stats: takes no body";
       link_->reset_stats();
       break;
+    case CommandKind::select_template: {
+      auto body = decode_struct<SelectTemplate>(c.body);
+      if (!body) return "select_template: malformed body";
+      auto t = tracking_loop();
+      if (!t) return "select_template: the source has no tracking camera";
+      if (std::string why = t->select(*body); !why.empty()) return why;
+      break;
+    }
+    case CommandKind::release_template: {
+      if (!c.body.empty()) return "release_template: takes no body";
+      auto t = tracking_loop();
+      if (!t) return "release_template: the source has no tracking camera";
+      if (std::string why = t->release(); !why.empty()) return why;
+      break;
+    }
+    case CommandKind::set_heading_control: {
+      auto body = decode_struct<SetHeadingControl>(c.body);
+      if (!body || body->enabled > 1) return "set_heading_control: malformed body";
+      auto t = tracking_loop();
+      if (!t) return "set_heading_control: the source has no tracking camera";
+      t->set_heading_control(body->enabled == 1);
+      break;
+    }
     case CommandKind::set_thumbnails: {
       auto body = decode_struct<SetThumbnails>(c.body);
       if (!body) return "set_thumbnails: malformed body";
@@ -357,6 +385,68 @@ std::string Agent::apply_controller(const SetController& c) {
   log("controller " + c.slot + ": version " + std::to_string(*version) + " installed (sha256 " +
       control::hex(want, 4) + ")");
   return {};
+}
+
+void Agent::publish(Message m) {
+  boost::asio::post(io_, [this, m = std::move(m)] {
+    if (link_) link_->broadcast(m);
+  });
+}
+
+std::shared_ptr<TrackingLoop> Agent::tracking_loop() const {
+  std::lock_guard lock(loops_mutex_);
+  return tracking_;
+}
+
+std::string Agent::open_loops(io::FrameSource& source) {
+  const auto& cameras = source.cameras();
+  std::string names;
+  for (const auto& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
+  if (options_.select && io::camera_index(cameras, options_.select->camera) < 0) {
+    return "--select: camera '" + options_.select->camera + "' is not in the source (" + names +
+           ")";
+  }
+  const bool lockstep = options_.speed == AgentOptions::Speed::max;
+  const std::string track_camera = options_.select ? options_.select->camera : "cam_track";
+  const int k = io::camera_index(cameras, track_camera);
+  if (k >= 0) {
+    TrackingLoopConfig tc;
+    tc.lockstep = lockstep;
+    tc.estimates_dir = options_.estimates_dir;
+    tc.select = options_.select;
+    auto loop = TrackingLoop::create(
+        cameras[static_cast<std::size_t>(k)], *controllers_, source.actuators(), tc,
+        [this](const TrackingState& m) { publish(m); },
+        [this](const std::string& line) { log(line); });
+    if (!loop) return loop.error();
+    std::lock_guard lock(loops_mutex_);
+    tracking_ = std::move(*loop);
+  }
+  return {};
+}
+
+void Agent::close_loops() {
+  std::shared_ptr<TrackingLoop> t;
+  {
+    std::lock_guard lock(loops_mutex_);
+    t = std::move(tracking_);
+  }
+  if (t && !t->error().empty()) log("vireo-agent: " + t->error());
+  // Destroyed here, on the source thread, while the source (its actuators) still exists;
+  // an operator command holding a reference finishes first.
+}
+
+void Agent::dispatch(const io::Event& e) {
+  telemetry_.observe(e);
+  auto t = tracking_loop();
+  if (!t) return;
+  if (const auto* f = std::get_if<io::Frame>(&e)) {
+    if (f->camera == t->camera()) t->on_frame(*f);
+  } else if (const auto* o = std::get_if<io::OnboardSample>(&e)) {
+    t->on_onboard(*o);
+  } else if (const auto* p = std::get_if<io::PanTiltSample>(&e)) {
+    t->on_pantilt(*p);
+  }
 }
 
 void Agent::keep_transfer(const Transfer& t) {

@@ -19,6 +19,7 @@
 #include "runtime/process_stats.h"
 #include "runtime/source_pump.h"
 #include "runtime/telemetry.h"
+#include "runtime/tracking_loop.h"
 
 namespace vireo::runtime {
 
@@ -40,6 +41,14 @@ class Agent {
   std::string apply(const protocol::Command& c);
   std::string apply_controller(const protocol::SetController& c);
   void keep_transfer(const protocol::Transfer& t);
+  /// Source thread: makes the vision loops for the source's cameras; "" or why not.
+  std::string open_loops(io::FrameSource& source);
+  void close_loops();
+  void dispatch(const io::Event& e);
+  /// The tracking loop, if the source has a tracking camera (any thread).
+  std::shared_ptr<TrackingLoop> tracking_loop() const;
+  /// Posts `m` to the I/O thread for every live peer.
+  void publish(protocol::Message m);
   void log(const std::string& line) const;
   /// Checks --source (scenario, dataset, device) and returns what the pump will open; an error
   /// is one line for the operator.
@@ -60,6 +69,8 @@ class Agent {
   std::uint32_t commands_applied_ = 0;
   std::unique_ptr<SourcePump> pump_;
   Telemetry telemetry_;
+  mutable std::mutex loops_mutex_;  ///< guards the pointers; the loops are thread-safe
+  std::shared_ptr<TrackingLoop> tracking_;
   std::unique_ptr<control::ControllerSet> controllers_;
   /// Controller files received as transfers, newest last (io thread only); set_controller
   /// names one by its SHA-256.

@@ -1,5 +1,7 @@
 #include "runtime/options.h"
 
+#include <cstdio>
+
 #include <CLI/CLI.hpp>
 
 #include <charconv>
@@ -74,6 +76,35 @@ CLI::Validator source_spec() {
 
 }  // namespace
 
+protocol::Result<ScriptedSelect, std::string> parse_select(const std::string& text) {
+  ScriptedSelect s;
+  const auto colon = text.find(':');
+  const auto at = text.rfind('@');
+  const std::string form = "'" + text + "' is not CAMERA:X,Y,W,H@SECONDS";
+  if (colon == std::string::npos || colon == 0 || at == std::string::npos || at < colon) {
+    return form;
+  }
+  s.camera = text.substr(0, colon);
+  double v[5];
+  char tail = 0;
+  const std::string numbers = text.substr(colon + 1, at - colon - 1) + "," + text.substr(at + 1);
+  if (std::sscanf(numbers.c_str(), "%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4],
+                  &tail) != 5) {
+    return form;
+  }
+  for (double x : v) {
+    if (!std::isfinite(x)) return form;
+  }
+  s.x_px = v[0];
+  s.y_px = v[1];
+  s.width_px = v[2];
+  s.height_px = v[3];
+  s.at_s = v[4];
+  if (s.width_px <= 0 || s.height_px <= 0) return "'" + text + "': W and H must be positive";
+  if (s.at_s < 0) return "'" + text + "': SECONDS must be >= 0";
+  return s;
+}
+
 ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::string& version) {
   AgentOptions o;
   std::string gen_key;
@@ -122,6 +153,17 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
   app.add_option("--state-rate", o.state_rate_hz, "VehicleState messages per second")
       ->check(finite_in(1, 100))
       ->capture_default_str();
+  std::string estimates;
+  app.add_option("--estimates", estimates,
+                 "write attitude.csv, stereo.csv, tracking.csv (one row per frame) into DIR");
+  std::string select;
+  app.add_option("--select", select,
+                 "select a template: CAMERA:X,Y,W,H@SECONDS (full-resolution pixels of the frame "
+                 "SECONDS after the first)")
+      ->check([](const std::string& text) {
+        auto s = parse_select(text);
+        return s ? std::string() : s.error();
+      });
   app.add_flag("--progress", o.progress,
                "show progress (frames, rate, time left) even when stderr is not a terminal");
 
@@ -147,6 +189,8 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
   o.speed = speed == "max" ? AgentOptions::Speed::max : AgentOptions::Speed::realtime;
   if (seed_opt->count() > 0) o.seed = seed;
   if (!record.empty()) o.record_dataset = record;
+  if (!estimates.empty()) o.estimates_dir = estimates;
+  if (!select.empty()) o.select = parse_select(select).value();
   if (o.source != "sim" && (scenario->count() > 0 || seed_opt->count() > 0)) {
     out.exit_code = 2;
     out.text = std::string("vireo-agent: ") + (scenario->count() > 0 ? "--scenario" : "--seed") +

@@ -14,6 +14,17 @@
 
 namespace vireo::runtime {
 
+/// --select CAMERA:X,Y,W,H@SECONDS: a template selection, scripted. The box is in that camera's
+/// full-resolution pixels of the frame SECONDS after the source's first frame.
+struct ScriptedSelect {
+  std::string camera;
+  double x_px = 0, y_px = 0, width_px = 0, height_px = 0;
+  double at_s = 0;
+};
+
+/// Parses the --select text, or says what is wrong with it.
+protocol::Result<ScriptedSelect, std::string> parse_select(const std::string& text);
+
 struct AgentOptions {
   /// Where frames come from: "none" (link only), "sim", "dataset:DIR", "v4l2:/dev/videoN",
   /// "video:FILE" (see io::parse_source_spec). The default stays "none" so a bare agent is the
@@ -28,6 +39,8 @@ struct AgentOptions {
   std::filesystem::path
       controllers_dir;        ///< pan.json, tilt.json, heading.json; default: the build's
   double state_rate_hz = 20;  ///< VehicleState messages per second
+  std::optional<std::filesystem::path> estimates_dir;  ///< --estimates: one CSV per loop
+  std::optional<ScriptedSelect> select;                ///< --select
 
   std::string listen = "0.0.0.0:47800";
   std::vector<std::string> gs;  ///< ground stations to push to without waiting to hear them

@@ -63,10 +63,18 @@ void SourcePump::run() {
     source = std::make_unique<io::PacedSource>(std::move(source));
   }
   actuators_ = source->actuators();
-  if (on_open) on_open(*source);
   log_("source " + source->description() + ": " + std::to_string(source->cameras().size()) +
        " cameras" + (config_.realtime ? ", real time" : ", as fast as possible"));
+  if (on_open) {
+    if (std::string why = on_open(*source); !why.empty()) {
+      log_("vireo-agent: " + why);
+      actuators_ = nullptr;
+      if (finished_ && !stop_) finished_(2);
+      return;
+    }
+  }
   const int code = pump(*source);
+  if (on_close) on_close();
   actuators_ = nullptr;
   if (finished_ && !stop_) finished_(code);
 }

@@ -55,8 +55,11 @@ class SourcePump {
 
   /// Consumers of every event (set before start()).
   std::function<void(const io::Event&)> on_event;
-  /// Called once the source exists, before its first event (set before start()).
-  std::function<void(const io::FrameSource&)> on_open;
+  /// Called once the source exists, before its first event (set before start()). A non-empty
+  /// answer is an error for the operator: it is logged and the pump ends with exit code 2.
+  std::function<std::string(io::FrameSource&)> on_open;
+  /// Called after the last event, while the source still exists (set before start()).
+  std::function<void()> on_close;
 
   void start();
   /// Asks the thread to stop after the current event and joins it.

@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cmath>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "io/jpeg.h"
 #include "link/link.h"
 #include "protocol/thumbnail.h"
 
@@ -39,7 +39,8 @@ protocol::ThumbnailInfo make_thumbnail(const io::Frame& frame, int max_width, in
         1, static_cast<int>(std::lround(static_cast<double>(image.rows) * max_width / image.cols)));
     cv::resize(image, small, cv::Size(max_width, h), 0, 0, cv::INTER_AREA);
   }
-  cv::imencode(".jpg", small, jpeg, {cv::IMWRITE_JPEG_QUALITY, quality});
+  // Only a bad image type fails, and frames are 8-bit grey or BGR by the FrameSource contract.
+  if (!io::encode_jpeg(small, quality, jpeg).empty()) jpeg.clear();
   protocol::ThumbnailInfo info;
   info.camera = frame.camera;
   info.frame_sequence = frame.sequence;
@@ -102,6 +103,7 @@ void Telemetry::observe(const io::Event& event) {
       next_thumbnail_ns_ = std::max(next_thumbnail_ns_ + period, now + period / 2);
     }
     protocol::ThumbnailInfo info = make_thumbnail(*f, s.max_width, s.quality, jpeg_);
+    if (jpeg_.empty()) return;
     info.encode_us = static_cast<std::uint32_t>((link::steady_now_ns() - now) / 1000);
     if (on_thumbnail) on_thumbnail(protocol::encode_thumbnail(info, jpeg_));
     return;

@@ -16,6 +16,12 @@ const char* to_string(MessageType t) {
       return "chunk";
     case MessageType::vehicle_state:
       return "vehicle_state";
+    case MessageType::tracking_state:
+      return "tracking_state";
+    case MessageType::attitude_estimate:
+      return "attitude_estimate";
+    case MessageType::stereo_estimate:
+      return "stereo_estimate";
   }
   return "unknown";
 }
@@ -32,6 +38,12 @@ const char* to_string(CommandKind k) {
       return "set_controller";
     case CommandKind::rollback_controller:
       return "rollback_controller";
+    case CommandKind::select_template:
+      return "select_template";
+    case CommandKind::release_template:
+      return "release_template";
+    case CommandKind::set_heading_control:
+      return "set_heading_control";
   }
   return "unknown";
 }
@@ -117,6 +129,12 @@ Result<Message, DropReason> decode_payload(MessageType type,
       return decode_as<Chunk>(payload);
     case MessageType::vehicle_state:
       return decode_as<VehicleState>(payload);
+    case MessageType::tracking_state:
+      return decode_as<TrackingState>(payload);
+    case MessageType::attitude_estimate:
+      return decode_as<AttitudeEstimate>(payload);
+    case MessageType::stereo_estimate:
+      return decode_as<StereoEstimate>(payload);
   }
   return DropReason::unknown_type;
 }

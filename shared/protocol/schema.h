@@ -24,6 +24,9 @@ enum class MessageType : std::uint8_t {
   command_ack = 4,
   chunk = 5,
   vehicle_state = 6,
+  tracking_state = 7,
+  attitude_estimate = 8,
+  stereo_estimate = 9,
 };
 
 /// Who sent a datagram. Replay state is kept per (role, vehicle id).
@@ -35,6 +38,9 @@ enum class CommandKind : std::uint8_t {
   set_thumbnails = 3,    ///< body: SetThumbnails
   set_controller = 4,  ///< body: SetController (the definition came as a controller_json transfer)
   rollback_controller = 5,  ///< body: RollbackController
+  select_template = 6,      ///< body: SelectTemplate
+  release_template = 7,     ///< body: empty
+  set_heading_control = 8,  ///< body: SetHeadingControl
 };
 
 enum class AckResult : std::uint8_t { applied = 1, rejected = 2 };
@@ -278,6 +284,38 @@ struct RollbackController {
   bool operator==(const RollbackController&) const = default;
 };
 
+/// Body of CommandKind::select_template: the box the operator drew on a thumbnail, in that
+/// frame's full-resolution pixels. The agent takes the template from the frame the operator saw
+/// (kept in a ring of recent frames) and tracks it forward to the newest one.
+struct SelectTemplate {
+  std::string camera = "cam_track";
+  std::uint64_t frame_sequence = 0;
+  std::int64_t stamp_ns = 0;
+  float x_px = 0, y_px = 0, width_px = 0, height_px = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("camera", bounded(camera, 24), "", "the tracking camera (cam_track)");
+    v("frame_sequence", frame_sequence, "", "ThumbnailInfo.frame_sequence of the frame seen");
+    v("stamp_ns", stamp_ns, "ns", "ThumbnailInfo.stamp_ns of that frame");
+    v("x_px", x_px, "px", "box left, full-resolution pixels");
+    v("y_px", y_px, "px", "box top");
+    v("width_px", width_px, "px", "box width, >= 8");
+    v("height_px", height_px, "px", "box height, >= 8");
+  }
+  bool operator==(const SelectTemplate&) const = default;
+};
+
+/// Body of CommandKind::set_heading_control.
+struct SetHeadingControl {
+  std::uint8_t enabled = 0;
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled, "", "1 = the heading controller turns the vehicle towards the target");
+  }
+  bool operator==(const SetHeadingControl&) const = default;
+};
+
 /// The agent's answer to a Command, sent once per copy of the command received.
 struct CommandAck {
   static constexpr MessageType kType = MessageType::command_ack;
@@ -390,14 +428,144 @@ struct ThumbnailInfo {
   bool operator==(const ThumbnailInfo&) const = default;
 };
 
-using Message = std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState>;
+/// The tracker and the servoing controllers, every tracking frame (paper §5).
+struct TrackingState {
+  static constexpr MessageType kType = MessageType::tracking_state;
+  std::int64_t stamp_ns = 0;
+  std::uint64_t frame_sequence = 0;
+  std::uint8_t state = 0;
+  float u_px = 0, v_px = 0;
+  float box_x_px = 0, box_y_px = 0, box_width_px = 0, box_height_px = 0;
+  std::uint16_t features = 0;
+  float match_score = 0;
+  std::string reason;
+  float err_u_px = 0, err_v_px = 0, derr_u_px = 0, derr_v_px = 0;
+  float pan_move_cnt = 0, tilt_move_cnt = 0, heading_change_rad = 0;
+  float pan_cmd = 0, tilt_cmd = 0;
+  std::uint8_t heading_enabled = 0, heading_engaged = 0;
+  float heading_cmd_rad = 0;
+  std::vector<std::uint8_t> pan_rules, tilt_rules, heading_rules;
+
+  template <class V>
+  void visit(V& v) {
+    v("stamp_ns", stamp_ns, "ns", "source time of the tracking frame");
+    v("frame_sequence", frame_sequence, "", "its frame number");
+    v("state", state, "", "0 idle (no template), 1 tracking, 2 coasting, 3 lost");
+    v("u_px", u_px, "px", "target centre, full-resolution pixels (coasting: predicted)");
+    v("v_px", v_px, "px", "target centre, down");
+    v("box_x_px", box_x_px, "px", "tracked box left");
+    v("box_y_px", box_y_px, "px", "tracked box top");
+    v("box_width_px", box_width_px, "px", "tracked box width");
+    v("box_height_px", box_height_px, "px", "tracked box height");
+    v("features", features, "", "inlier features this frame");
+    v("match_score", match_score, "", "ZNCC of the patch against the template, -1..1");
+    v("reason", bounded(reason, 64), "", "why not tracking; empty while tracking");
+    v("err_u_px", err_u_px, "px", "controller input: target minus image centre, + right");
+    v("err_v_px", err_v_px, "px", "controller input: target minus image centre, + down");
+    v("derr_u_px", derr_u_px, "px/frame", "controller input: change of err_u_px");
+    v("derr_v_px", derr_v_px, "px/frame", "controller input: change of err_v_px");
+    v("pan_move_cnt", pan_move_cnt, "count", "pan controller output this frame");
+    v("tilt_move_cnt", tilt_move_cnt, "count", "tilt controller output this frame");
+    v("heading_change_rad", heading_change_rad, "rad", "heading controller output this frame");
+    v("pan_cmd", pan_cmd, "", "pan servo command now, 0..255");
+    v("tilt_cmd", tilt_cmd, "", "tilt servo command now, 0..255");
+    v("heading_enabled", heading_enabled, "", "the operator's heading-control switch");
+    v("heading_engaged", heading_engaged, "", "1 = the heading controller holds the yaw");
+    v("heading_cmd_rad", heading_cmd_rad, "rad", "yaw commanded (valid when engaged)");
+    v("pan_rules", bounded(pan_rules, 64), "", "rule firing strengths x 255, table order");
+    v("tilt_rules", bounded(tilt_rules, 64), "", "rule firing strengths x 255");
+    v("heading_rules", bounded(heading_rules, 64), "", "rule firing strengths x 255");
+  }
+  bool operator==(const TrackingState&) const = default;
+};
+
+/// A point in full-resolution image pixels.
+struct PixelPoint {
+  std::uint16_t u = 0, v = 0;
+  template <class V>
+  void visit(V& v_) {
+    v_("u", u, "px", "column");
+    v_("v", v, "px", "row");
+  }
+  bool operator==(const PixelPoint&) const = default;
+};
+
+/// Attitude from the omni camera (paper §3), every omni frame.
+struct AttitudeEstimate {
+  static constexpr MessageType kType = MessageType::attitude_estimate;
+  std::int64_t stamp_ns = 0;
+  std::uint8_t valid = 0;
+  std::string reason;
+  float roll_rad = 0, pitch_rad = 0, yaw_rad = 0;
+  std::uint8_t yaw_valid = 0;
+  std::uint16_t points_used = 0;
+  float residual_rad = 0;
+  float compass_score = 0;
+  float ellipse_cx_px = 0, ellipse_cy_px = 0, ellipse_a_px = 0, ellipse_b_px = 0;
+  float ellipse_angle_rad = 0;
+  std::vector<PixelPoint> skyline;
+
+  template <class V>
+  void visit(V& v) {
+    v("stamp_ns", stamp_ns, "ns", "source time of the omni frame");
+    v("valid", valid, "", "1 = roll and pitch are an estimate; 0 = see reason");
+    v("reason", bounded(reason, 64), "", "why not valid");
+    v("roll_rad", roll_rad, "rad", "roll from the skyline, body frame");
+    v("pitch_rad", pitch_rad, "rad", "pitch from the skyline");
+    v("yaw_rad", yaw_rad, "rad",
+      "yaw from the visual compass, relative to the first frame, unwrapped");
+    v("yaw_valid", yaw_valid, "", "1 = yaw_rad is an estimate");
+    v("points_used", points_used, "", "skyline points in the plane fit");
+    v("residual_rad", residual_rad, "rad", "RMS angular residual of the fit");
+    v("compass_score", compass_score, "", "correlation peak of the compass, 0..1");
+    v("ellipse_cx_px", ellipse_cx_px, "px", "fitted skyline ellipse centre u");
+    v("ellipse_cy_px", ellipse_cy_px, "px", "fitted skyline ellipse centre v");
+    v("ellipse_a_px", ellipse_a_px, "px", "semi-axis along ellipse_angle_rad");
+    v("ellipse_b_px", ellipse_b_px, "px", "the other semi-axis");
+    v("ellipse_angle_rad", ellipse_angle_rad, "rad", "direction of ellipse_a_px from the u axis");
+    v("skyline", bounded(skyline, 64), "", "a sample of the skyline points used");
+  }
+  bool operator==(const AttitudeEstimate&) const = default;
+};
+
+/// Height and motion from the down-looking stereo pair (paper §4), every stereo frame pair.
+struct StereoEstimate {
+  static constexpr MessageType kType = MessageType::stereo_estimate;
+  std::int64_t stamp_ns = 0;
+  std::uint8_t valid = 0;
+  std::string reason;
+  float height_m = 0;
+  float x_m = 0, y_m = 0, yaw_rad = 0;
+  std::uint8_t motion_valid = 0;
+  std::uint16_t matches = 0, inliers = 0;
+  float residual_m = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("stamp_ns", stamp_ns, "ns", "source time of the frame pair");
+    v("valid", valid, "", "1 = height_m is an estimate; 0 = see reason");
+    v("reason", bounded(reason, 64), "", "why not valid");
+    v("height_m", height_m, "m", "distance from the rig to the ground plane");
+    v("x_m", x_m, "m", "ahead, relative to the first frame (its level heading frame)");
+    v("y_m", y_m, "m", "right, relative to the first frame");
+    v("yaw_rad", yaw_rad, "rad", "relative to the first frame");
+    v("motion_valid", motion_valid, "", "1 = x, y, yaw were updated this frame");
+    v("matches", matches, "", "left-right matches that passed the double check");
+    v("inliers", inliers, "", "points on the fitted ground plane");
+    v("residual_m", residual_m, "m", "RMS distance of the inliers to the plane");
+  }
+  bool operator==(const StereoEstimate&) const = default;
+};
+
+using Message = std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState,
+                             TrackingState, AttitudeEstimate, StereoEstimate>;
 
 /// Enum values a decoder accepts; anything else is a malformed payload.
 constexpr bool is_known(Role r) {
   return r >= Role::agent && r <= Role::probe;
 }
 constexpr bool is_known(CommandKind k) {
-  return k >= CommandKind::set_health_rate && k <= CommandKind::rollback_controller;
+  return k >= CommandKind::set_health_rate && k <= CommandKind::set_heading_control;
 }
 constexpr bool is_known(AckResult r) {
   return r == AckResult::applied || r == AckResult::rejected;

@@ -151,6 +151,31 @@ const char* name_of<ThumbnailInfo>() {
   return "ThumbnailInfo";
 }
 
+template <>
+const char* name_of<TrackingState>() {
+  return "TrackingState";
+}
+template <>
+const char* name_of<PixelPoint>() {
+  return "PixelPoint";
+}
+template <>
+const char* name_of<AttitudeEstimate>() {
+  return "AttitudeEstimate";
+}
+template <>
+const char* name_of<StereoEstimate>() {
+  return "StereoEstimate";
+}
+template <>
+const char* name_of<SelectTemplate>() {
+  return "SelectTemplate";
+}
+template <>
+const char* name_of<SetHeadingControl>() {
+  return "SetHeadingControl";
+}
+
 template <class T>
 std::string DocVisitor::struct_name() {
   return name_of<T>();
@@ -185,6 +210,9 @@ std::string schema_markdown() {
   message<CommandAck>(os);
   message<Chunk>(os);
   message<VehicleState>(os);
+  message<TrackingState>(os);
+  message<AttitudeEstimate>(os);
+  message<StereoEstimate>(os);
   os << "## Nested structures\n\n";
   table<LinkCounters>(os, "");
   table<LoopStat>(os, "");
@@ -196,6 +224,9 @@ std::string schema_markdown() {
   table<SetThumbnails>(os, " (body of command `set_thumbnails`; also in AgentHealth)");
   table<SetController>(os, " (body of command `set_controller`)");
   table<RollbackController>(os, " (body of command `rollback_controller`)");
+  table<PixelPoint>(os, "");
+  table<SelectTemplate>(os, " (body of command `select_template`)");
+  table<SetHeadingControl>(os, " (body of command `set_heading_control`)");
   table<ThumbnailInfo>(os, " (start of a `thumbnail_jpeg` transfer; the JPEG follows)");
   os << "## Drop reasons\n\n| code | name |\n|---|---|\n";
   for (int r = 1; r <= kDropReasonCount; ++r) {

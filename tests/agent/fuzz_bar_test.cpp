@@ -38,8 +38,9 @@ using namespace vireo::protocol;
 using namespace vireo::testing;
 using Bytes = std::vector<std::uint8_t>;
 // The first values this protocol version does not know (the blast must use unknown ones).
-constexpr int kFirstUnknownKind = static_cast<int>(CommandKind::rollback_controller) + 1;
-constexpr std::uint8_t kFirstUnknownType = static_cast<std::uint8_t>(MessageType::vehicle_state) + 1;
+constexpr int kFirstUnknownKind = static_cast<int>(CommandKind::set_heading_control) + 1;
+constexpr std::uint8_t kFirstUnknownType =
+    static_cast<std::uint8_t>(MessageType::stereo_estimate) + 1;
 
 constexpr int kForeignDatagrams = 100'000;  // from the blaster's socket
 constexpr int kFromGroundStation = 5'000;   // replays and garbage from the ground station's socket
@@ -172,7 +173,8 @@ class Mutator {
       }
       case unknown_type: {
         Bytes d = sealed(right_, Role::ground_station);
-        static const std::uint8_t types[] = {0, kFirstUnknownType, 8, 0x80, 0xff};
+        static const std::uint8_t types[] = {0, kFirstUnknownType, kFirstUnknownType + 1, 0x80,
+                                             0xff};
         d[3] = types[uniform(0, 4)];
         retag(d);
         return d;

@@ -55,6 +55,9 @@ GroundStation::GroundStation(const link::Endpoint& agent, const Key& key) {
       } else if (const auto* v = std::get_if<VehicleState>(&in.message)) {
         std::lock_guard lock(mutex_);
         states_.push_back(*v);
+      } else if (const auto* t = std::get_if<TrackingState>(&in.message)) {
+        std::lock_guard lock(mutex_);
+        tracking_.push_back(*t);
       }
     };
     link_->on_transfer = [this](const link::Endpoint&, Transfer t) {
@@ -138,6 +141,11 @@ std::optional<AgentHealth> GroundStation::last_health() const {
 std::vector<VehicleState> GroundStation::vehicle_states() const {
   std::lock_guard lock(mutex_);
   return states_;
+}
+
+std::vector<TrackingState> GroundStation::tracking_states() const {
+  std::lock_guard lock(mutex_);
+  return tracking_;
 }
 
 std::vector<std::vector<std::uint8_t>> GroundStation::thumbnails() const {

@@ -74,6 +74,8 @@ class GroundStation {
 
   /// Every VehicleState received, in arrival order.
   std::vector<protocol::VehicleState> vehicle_states() const;
+  /// Every TrackingState received, in arrival order.
+  std::vector<protocol::TrackingState> tracking_states() const;
   /// Every completed thumbnail_jpeg transfer's bytes, in arrival order.
   std::vector<std::vector<std::uint8_t>> thumbnails() const;
   /// Sends a chunked transfer to the agent; returns its transfer id.
@@ -101,6 +103,7 @@ class GroundStation {
   mutable std::condition_variable changed_;
   std::vector<HealthSample> health_;
   std::vector<protocol::VehicleState> states_;
+  std::vector<protocol::TrackingState> tracking_;
   std::vector<std::vector<std::uint8_t>> thumbnails_;
   std::vector<std::vector<std::uint8_t>> sent_;
   std::vector<protocol::CommandOutcome> outcomes_;

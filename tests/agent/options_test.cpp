@@ -146,3 +146,35 @@ TEST(ParseAgentOptions, UnknownOptionIsOneLine) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ParseAgentOptions, SelectIsCameraBoxAndSeconds) {
+  const ParseOutcome out =
+      parse({"--no-link", "--source", "sim", "--select", "cam_track:300.5,200,40,30@2.5"});
+  ASSERT_TRUE(out.options.has_value()) << out.text;
+  ASSERT_TRUE(out.options->select.has_value());
+  const auto& s = *out.options->select;
+  EXPECT_EQ(s.camera, "cam_track");
+  EXPECT_DOUBLE_EQ(s.x_px, 300.5);
+  EXPECT_DOUBLE_EQ(s.y_px, 200);
+  EXPECT_DOUBLE_EQ(s.width_px, 40);
+  EXPECT_DOUBLE_EQ(s.height_px, 30);
+  EXPECT_DOUBLE_EQ(s.at_s, 2.5);
+  const ParseOutcome est = parse({"--no-link", "--estimates", "/tmp/x"});
+  ASSERT_TRUE(est.options.has_value());
+  EXPECT_EQ(est.options->estimates_dir, std::filesystem::path("/tmp/x"));
+}
+
+TEST(ParseAgentOptions, BadSelectSaysWhatTheFormIs) {
+  for (const char* bad :
+       {"cam_track", "cam_track:1,2,3@0", ":1,2,3,4@0", "cam_track:1,2,3,4", "cam_track:1,2,3,4@x",
+        "cam_track:a,2,3,4@0", "cam_track:1,2,3,4@1s", "cam_track:1,2,nan,4@0"}) {
+    expect_one_line_error({"--no-link", "--select", bad}, "is not CAMERA:X,Y,W,H@SECONDS");
+  }
+  expect_one_line_error({"--no-link", "--select", "cam_track:1,2,0,4@0"},
+                        "W and H must be positive");
+  expect_one_line_error({"--no-link", "--select", "cam_track:1,2,3,4@-1"}, "SECONDS must be >= 0");
+}
+
+}  // namespace

@@ -262,3 +262,117 @@ TEST(VireoAgentControllers, AMissingOrBadControllerStopsItAtStart) {
 
 }  // namespace
 }  // namespace vireo::testing
+
+namespace vireo::testing {
+namespace {
+
+using namespace std::chrono_literals;
+using Status = protocol::CommandOutcome::Status;
+
+// The tracking loop over the link: selection on a thumbnail frame, its state, release.
+TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
+  start_sim();
+  auto command = [&](protocol::CommandKind k, std::vector<std::uint8_t> body) {
+    auto r = gs_->command(k, std::move(body), 3s);
+    EXPECT_TRUE(r.has_value());
+    return r.value_or(protocol::CommandOutcome{});
+  };
+  // The operator looks at a tracking-camera thumbnail: the manual scenario's ground mark is at
+  // the image centre at the start.
+  ASSERT_EQ(command(CommandKind::set_thumbnails,
+                    protocol::encode_struct(protocol::SetThumbnails{"cam_track", 320, 70, 10}))
+                .status,
+            Status::applied);
+  std::optional<protocol::Thumbnail> seen;
+  for (int k = 0; k < 100 && !seen; ++k) {
+    std::this_thread::sleep_for(20ms);
+    for (const auto& bytes : gs_->thumbnails()) {
+      auto t = protocol::decode_thumbnail(bytes);
+      if (t.ok() && t->info.camera == "cam_track") seen = *t;
+    }
+  }
+  ASSERT_TRUE(seen.has_value());
+  protocol::SelectTemplate sel{
+      "cam_track", seen->info.frame_sequence, seen->info.stamp_ns, -50, -50, 20, 20};
+  auto r = command(CommandKind::select_template, protocol::encode_struct(sel));
+  EXPECT_EQ(r.status, Status::rejected);
+  EXPECT_EQ(r.reason.rfind("select_template: ", 0), 0u) << r.reason;
+  sel.x_px = 290;
+  sel.y_px = 210;
+  sel.width_px = 60;
+  sel.height_px = 60;
+  sel.camera = "cam_omni";
+  r = command(CommandKind::select_template, protocol::encode_struct(sel));
+  EXPECT_EQ(r.reason, "select_template: camera 'cam_omni' is not the tracking camera (cam_track)");
+  sel.camera = "cam_track";
+  r = command(CommandKind::select_template, protocol::encode_struct(sel));
+  ASSERT_EQ(r.status, Status::applied) << r.reason;
+  EXPECT_TRUE(agent_->wait_for_stderr("template selected on cam_track", 1s));
+  std::this_thread::sleep_for(1000ms);
+  const auto states = gs_->tracking_states();
+  ASSERT_FALSE(states.empty());
+  const auto& last = states.back();
+  EXPECT_EQ(last.state, 1) << last.reason;  // tracking
+  EXPECT_GT(last.features, 5);
+  EXPECT_GT(last.match_score, 0.7f);
+  EXPECT_EQ(last.pan_rules.size(), 49u);
+  // Heading control on and off, then release; a second release has nothing to release.
+  EXPECT_EQ(command(CommandKind::set_heading_control,
+                    protocol::encode_struct(protocol::SetHeadingControl{1}))
+                .status,
+            Status::applied);
+  EXPECT_EQ(command(CommandKind::set_heading_control,
+                    protocol::encode_struct(protocol::SetHeadingControl{2}))
+                .reason,
+            "set_heading_control: malformed body");
+  EXPECT_EQ(command(CommandKind::release_template, {}).status, Status::applied);
+  EXPECT_EQ(command(CommandKind::release_template, {}).reason, "release_template: no template");
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(gs_->tracking_states().back().state, 0);  // idle
+}
+
+// --speed max with a scripted selection is deterministic, closed loop included.
+TEST(VireoAgentTracking, ScriptedSelectionAtMaxSpeedGivesTheSameCsvTwice) {
+  TempDir dir;
+  std::string csv[2];
+  for (int run = 0; run < 2; ++run) {
+    const auto out = dir.path() / ("run" + std::to_string(run));
+    auto r = run_agent(
+        {"--no-link", "--source", "sim", "--scenario", "manual", "--speed", "max", "--duration",
+         "4", "--estimates", out.string(), "--select", "cam_track:290,210,60,60@0.5"},
+        60s);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("--select: template taken at 0.5"), std::string::npos) << r.err;
+    csv[run] = read_text(out / "tracking.csv");
+  }
+  EXPECT_EQ(csv[0], csv[1]);
+  // One row per tracking-camera frame (30 Hz for 4 s), idle before 0.5 s, tracking after.
+  std::istringstream lines(csv[0]);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("timestamp_ns,u_px,v_px,err_u_px,err_v_px,valid,pan_cmd,tilt_cmd,"
+                       "heading_cmd_rad",
+                       0),
+            0u);
+  int rows = 0, tracking = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    tracking += line.find(",tracking,") != std::string::npos;
+  }
+  EXPECT_GE(rows, 110);
+  EXPECT_LE(rows, 121);
+  EXPECT_GE(tracking, rows * 8 / 10);
+}
+
+TEST(VireoAgentTracking, SelectOnACameraTheSourceLacksStopsIt) {
+  auto r = run_agent({"--no-link", "--source", "sim", "--select", "cam_x:1,2,30,40@0"}, 30s);
+  ASSERT_TRUE(r.exit_code.has_value());
+  EXPECT_EQ(*r.exit_code, 2);
+  EXPECT_NE(r.err.find("vireo-agent: --select: camera 'cam_x' is not in the source (cam_omni, "
+                       "cam_left, cam_right, cam_track)"),
+            std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace vireo::testing

@@ -18,7 +18,7 @@ namespace {
 using testing::random_value;
 
 Message random_message(std::mt19937_64& rng) {
-  switch (rng() % 6) {
+  switch (rng() % 9) {
     case 0:
       return random_value<Heartbeat>(rng);
     case 1:
@@ -29,6 +29,12 @@ Message random_message(std::mt19937_64& rng) {
       return random_value<CommandAck>(rng);
     case 4:
       return random_value<VehicleState>(rng);
+    case 5:
+      return random_value<TrackingState>(rng);
+    case 6:
+      return random_value<AttitudeEstimate>(rng);
+    case 7:
+      return random_value<StereoEstimate>(rng);
     default:
       return random_value<Chunk>(rng);
   }

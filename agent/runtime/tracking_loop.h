@@ -1,0 +1,100 @@
+/// @file
+/// The tracking loop (paper §5): every frame of the pan-tilt camera goes into the frame ring and
+/// the tracker; the target centre goes into the servoing controllers, whose outputs command the
+/// platform's servos and, when engaged, the vehicle's heading through the source's actuators
+/// (the simulator's; a dataset has none and the commands are only reported). Publishes a
+/// TrackingState per frame and writes tracking.csv (design.md §3.1) with --estimates.
+///
+/// Threads: on_frame()/on_state() run on the source thread and hand the frame to the loop's
+/// worker (latest wins in real time; lock-step and wait-for-completion with --speed max, so a
+/// closed-loop run is deterministic). select()/release()/set_heading_control() come from the
+/// I/O thread (operator commands) and wait for the loop's lock briefly; the answer is the
+/// tracker's verdict.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "control/servoing.h"
+#include "io/frame_source.h"
+#include "protocol/schema.h"
+#include "runtime/csv_file.h"
+#include "runtime/loop_worker.h"
+#include "runtime/options.h"
+#include "tracking/tracker.h"
+
+namespace vireo::runtime {
+
+struct TrackingLoopConfig {
+  bool lockstep = false;
+  std::optional<std::filesystem::path> estimates_dir;
+  std::optional<ScriptedSelect> select;  ///< --select (this camera's)
+};
+
+class TrackingLoop {
+ public:
+  using Publish = std::function<void(const protocol::TrackingState&)>;
+  using Log = std::function<void(const std::string&)>;
+
+  /// Fails when tracking.csv cannot be created.
+  static protocol::Result<std::unique_ptr<TrackingLoop>, std::string> create(
+      const io::CameraInfo& camera, const control::ControllerSet& controllers,
+      io::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log);
+  ~TrackingLoop();
+
+  const std::string& camera() const { return camera_.name; }
+
+  // Source thread.
+  void on_frame(const io::Frame& frame);
+  void on_onboard(const io::OnboardSample& s);
+  void on_pantilt(const io::PanTiltSample& s);
+
+  // Any thread (operator commands): "" when applied, else the reason.
+  std::string select(const protocol::SelectTemplate& s);
+  std::string release();
+  void set_heading_control(bool on);
+
+  protocol::LoopStat stat(std::int64_t now_ns) const { return worker_->stat(now_ns); }
+  /// The CSV's first write error, if any.
+  std::string error() const;
+
+ private:
+  TrackingLoop(const io::CameraInfo& camera, const control::ControllerSet& controllers,
+               io::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log);
+  void process(const io::Frame& frame, double vehicle_yaw_rad, double pan_cmd, double tilt_cmd);
+  std::string apply_selection(const cv::Rect2d& box, std::optional<std::uint64_t> frame_id,
+                              std::int64_t stamp_ns);
+  void row(const io::Frame& f, const tracking::TrackResult& r, const control::ServoTick& t);
+
+  io::CameraInfo camera_;
+  const control::ControllerSet& controllers_;
+  io::Actuators* actuators_;
+  TrackingLoopConfig config_;
+  Publish publish_;
+  Log log_;
+  std::unique_ptr<CsvFile> csv_;
+
+  // Source thread only.
+  double vehicle_yaw_rad_ = 0;
+  double pantilt_cmd_[2] = {127.5, 127.5};
+  std::int64_t first_stamp_ns_ = -1;
+  bool scripted_done_ = false;
+
+  // The loop's state, under mutex_ (the worker and operator commands).
+  mutable std::mutex mutex_;
+  tracking::FrameRing ring_;
+  tracking::Tracker tracker_;
+  std::unique_ptr<control::Servoing> servo_;  ///< made at the first selection
+  bool heading_enabled_ = false;
+  bool heading_commanded_ = false;               ///< the actuators hold our heading now
+  double last_pantilt_cmd_[2] = {127.5, 127.5};  ///< the platform's commands as of the last frame
+
+  std::unique_ptr<LoopWorker> worker_;  ///< last: joined first
+};
+
+}  // namespace vireo::runtime
