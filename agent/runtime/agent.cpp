@@ -272,6 +272,10 @@ void Agent::send_health() {
   h.health_rate_hz = static_cast<float>(health_rate_hz_);
   h.commands_applied = commands_applied_;
   h.loops.push_back(health_meter_.stat(now));
+  {
+    std::lock_guard lock(loops_mutex_);
+    h.loops.insert(h.loops.end(), vision_stats_.begin(), vision_stats_.end());
+  }
   if (auto t = tracking_loop()) h.loops.push_back(t->stat(now));
   h.source = telemetry_.source();
   h.cameras = telemetry_.cameras();
@@ -407,6 +411,27 @@ std::string Agent::open_loops(io::FrameSource& source) {
            ")";
   }
   const bool lockstep = options_.speed == AgentOptions::Speed::max;
+  VisionLoopConfig vc;
+  vc.lockstep = lockstep;
+  vc.estimates_dir = options_.estimates_dir;
+  if (const int omni = io::camera_index(cameras, "cam_omni"); omni >= 0) {
+    auto loop = AttitudeLoop::create(cameras[static_cast<std::size_t>(omni)], vc,
+                                     [this](const AttitudeEstimate& m) { publish(m); });
+    if (!loop) return loop.error();
+    attitude_ = std::move(*loop);
+  }
+  const int left = io::camera_index(cameras, "cam_left");
+  const int right = io::camera_index(cameras, "cam_right");
+  if (left >= 0 && right >= 0) {
+    auto loop = StereoLoop::create(cameras[static_cast<std::size_t>(left)],
+                                   cameras[static_cast<std::size_t>(right)], vc,
+                                   [this](const StereoEstimate& m) { publish(m); });
+    if (!loop) return loop.error();
+    stereo_ = std::move(*loop);
+  } else if (left >= 0 || right >= 0) {
+    log(std::string("stereo: only ") + (left >= 0 ? "cam_left" : "cam_right") +
+        " in the source; the stereo loop is off");
+  }
   const std::string track_camera = options_.select ? options_.select->camera : "cam_track";
   const int k = io::camera_index(cameras, track_camera);
   if (k >= 0) {
@@ -426,6 +451,12 @@ std::string Agent::open_loops(io::FrameSource& source) {
 }
 
 void Agent::close_loops() {
+  for (const std::string& e : {attitude_ ? attitude_->error() : std::string(),
+                               stereo_ ? stereo_->error() : std::string()}) {
+    if (!e.empty()) log("vireo-agent: " + e);
+  }
+  attitude_.reset();
+  stereo_.reset();
   std::shared_ptr<TrackingLoop> t;
   {
     std::lock_guard lock(loops_mutex_);
@@ -438,6 +469,22 @@ void Agent::close_loops() {
 
 void Agent::dispatch(const io::Event& e) {
   telemetry_.observe(e);
+  if (const auto* f = std::get_if<io::Frame>(&e)) {
+    if (attitude_ && f->camera == attitude_->camera()) attitude_->on_frame(*f);
+    if (stereo_) stereo_->on_frame(*f);
+  }
+  {
+    // The loops' rates for AgentHealth, read on the I/O thread.
+    const std::int64_t now = steady_now_ns();
+    if (now - vision_stats_ns_ > 200'000'000) {
+      std::vector<LoopStat> stats;
+      if (attitude_) stats.push_back(attitude_->stat(now));
+      if (stereo_) stats.push_back(stereo_->stat(now));
+      std::lock_guard lock(loops_mutex_);
+      vision_stats_ = std::move(stats);
+      vision_stats_ns_ = now;
+    }
+  }
   auto t = tracking_loop();
   if (!t) return;
   if (const auto* f = std::get_if<io::Frame>(&e)) {

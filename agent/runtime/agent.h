@@ -14,10 +14,12 @@
 
 #include "control/controller_set.h"
 #include "link/link.h"
+#include "runtime/attitude_loop.h"
 #include "runtime/loop_meter.h"
 #include "runtime/options.h"
 #include "runtime/process_stats.h"
 #include "runtime/source_pump.h"
+#include "runtime/stereo_loop.h"
 #include "runtime/telemetry.h"
 #include "runtime/tracking_loop.h"
 
@@ -71,6 +73,11 @@ class Agent {
   Telemetry telemetry_;
   mutable std::mutex loops_mutex_;  ///< guards the pointers; the loops are thread-safe
   std::shared_ptr<TrackingLoop> tracking_;
+  // Source thread only (made in open_loops, destroyed in close_loops).
+  std::unique_ptr<AttitudeLoop> attitude_;
+  std::unique_ptr<StereoLoop> stereo_;
+  std::vector<protocol::LoopStat> vision_stats_;  ///< guarded by loops_mutex_
+  std::int64_t vision_stats_ns_ = 0;              ///< source thread only
   std::unique_ptr<control::ControllerSet> controllers_;
   /// Controller files received as transfers, newest last (io thread only); set_controller
   /// names one by its SHA-256.

@@ -25,6 +25,8 @@ target_link_libraries(vireo-bench-sim PRIVATE vireo_options vireo::sim vireo::io
                                               benchmark::benchmark)
 
 # Vision loops: one file each, so they can be changed independently.
+include(attitude.cmake)
+include(stereo.cmake)
 include(tracking.cmake)
 
 # One control tick: the three fuzzy controllers of the servoing loop (bar: <= 5 us).

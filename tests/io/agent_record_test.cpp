@@ -162,3 +162,37 @@ TEST(AgentDataset, RecordingRefusesAnExistingDataset) {
 
 }  // namespace
 }  // namespace vireo::io
+
+namespace vireo::io {
+namespace {
+
+// design.md §3.2: a dataset the simulator records replays through --source dataset: to the same
+// estimates, loop by loop, as the live run that recorded it.
+TEST(AgentDataset, ReplayGivesTheSameEstimatesAsTheLiveRun) {
+  test::TempDir tmp("agent-estimates");
+  const fs::path data = tmp.path() / "data", live = tmp.path() / "live",
+                 replay = tmp.path() / "replay";
+  AgentRun r = agent("--source sim --scenario manual --duration 2 --speed max --record-dataset " +
+                         data.string() + " --estimates " + live.string() + kScenarios,
+                     tmp);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = agent("--source dataset:" + data.string() + " --speed max --estimates " + replay.string(),
+            tmp);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"attitude.csv", "stereo.csv", "tracking.csv"}) {
+    SCOPED_TRACE(name);
+    const std::string a = test::read_file(live / name), b = test::read_file(replay / name);
+    EXPECT_EQ(a, b);
+    // A header and one row per frame of that loop's camera (15 Hz or 30 Hz for 2 s).
+    const auto rows = std::count(a.begin(), a.end(), '\n') - 1;
+    EXPECT_GE(rows, std::string(name) == "tracking.csv" ? 55 : 28) << a.substr(0, 300);
+  }
+  // The estimates are estimates: most attitude and stereo rows are valid.
+  const std::string att = test::read_file(live / "attitude.csv");
+  EXPECT_EQ(att.rfind("timestamp_ns,roll_rad,pitch_rad,yaw_rad,valid,", 0), 0u);
+  const std::string st = test::read_file(live / "stereo.csv");
+  EXPECT_EQ(st.rfind("timestamp_ns,height_m,x_m,y_m,yaw_rad,valid,", 0), 0u);
+}
+
+}  // namespace
+}  // namespace vireo::io

@@ -1,0 +1,77 @@
+// vireo-stereo-survey: the stereo estimators on a simulated flight against truth.
+//   vireo-stereo-survey [--scenario NAME] [--duration S] [--seed N] [--csv FILE] [--no-icp]
+// Prints the figures of issue 5's bars; --csv writes one row per frame pair (for the charts).
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "io/sources.h"
+#include "stereo/survey.h"
+
+int main(int argc, char** argv) {
+  using namespace vireo;
+  std::string scenario = "stereo-survey", csv;
+  double duration_s = 60;
+  std::uint64_t seed = 1;
+  stereo::OdometryConfig config;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "vireo-stereo-survey: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--scenario") {
+      scenario = value();
+    } else if (a == "--duration") {
+      duration_s = std::stod(value());
+    } else if (a == "--seed") {
+      seed = std::stoull(value());
+    } else if (a == "--csv") {
+      csv = value();
+    } else if (a == "--quality") {
+      config.height.corners.quality_level = std::stod(value());
+    } else if (a == "--max-corners") {
+      config.height.corners.max_corners = std::stoi(value());
+    } else if (a == "--cell") {
+      config.height.corners.cell_px = std::stoi(value());
+    } else if (a == "--patch-sigma") {
+      config.height.corners.min_patch_sigma = std::stof(value());
+    } else if (a == "--unique") {
+      config.height.match.unique_margin = std::stof(value());
+    } else if (a == "--frame-to-frame") {
+      config.keyframe_min_inliers = 1 << 30;  // every frame becomes the keyframe
+    } else if (a == "--no-icp") {
+      config.refine_icp = false;
+    } else {
+      std::cerr << "usage: vireo-stereo-survey [--scenario NAME] [--duration S] [--seed N] "
+                   "[--csv FILE] [--no-icp] [--frame-to-frame]\n"
+                   "  tuning: [--quality Q] [--max-corners N] [--cell PX] [--unique MARGIN] "
+                   "[--patch-sigma G]\n";
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  const auto s = io::load_scenario(scenario, VIREO_SCENARIO_DIR);
+  if (!s.ok()) {
+    std::cerr << "vireo-stereo-survey: " << s.error() << "\n";
+    return 1;
+  }
+  const auto r = stereo::test::run_survey(*s, duration_s, seed, config);
+  if (!csv.empty()) {
+    std::ofstream out(csv);
+    out << "timestamp_ns,valid,height_m,true_height_m,body_height_m,true_body_height_m,x_m,y_m,"
+           "yaw_rad,true_x_m,true_y_m,true_yaw_rad,matched,inliers,motion_inliers,keyframe,"
+           "residual_px,reason\n";
+    for (const auto& w : r.rows)
+      out << w.stamp_ns << "," << w.valid << "," << w.height_m << "," << w.true_height_m << ","
+          << w.body_height_m << "," << w.true_body_height_m << "," << w.x_m << "," << w.y_m << ","
+          << w.yaw_rad << "," << w.true_x_m << "," << w.true_y_m << "," << w.true_yaw_rad << ","
+          << w.matched << "," << w.inliers << "," << w.motion_inliers << "," << w.keyframe << ","
+          << w.residual_px << ",\"" << w.reason << "\"\n";
+  }
+  std::cout << stereo::test::summary(r) << "\n";
+  return 0;
+}
