@@ -30,7 +30,9 @@ void Servoing::set_heading_enabled(bool on) {
 
 void Servoing::reset() {
   last_err_.reset();
+  last_yaw_rad_.reset();
   heading_cmd_rad_.reset();
+  handover_ = false;
 }
 
 ServoTick Servoing::tick(std::optional<std::pair<double, double>> target_px,
@@ -46,9 +48,11 @@ ServoTick Servoing::tick(std::optional<std::pair<double, double>> target_px,
   if (!target_px) {
     // Hold: nothing moves, the derivative restarts on re-acquisition.
     last_err_.reset();
+    last_yaw_rad_.reset();
     t.pan_cmd = pan_cmd_;
     t.tilt_cmd = tilt_cmd_;
     t.heading_engaged = heading_cmd_rad_.has_value();
+    t.heading_by_pan_limit = handover_;
     t.heading_cmd_rad = heading_cmd_rad_;
     return t;
   }
@@ -60,23 +64,39 @@ ServoTick Servoing::tick(std::optional<std::pair<double, double>> target_px,
   }
   last_err_ = {t.err_u_px, t.err_v_px};
 
+  // The vehicle's own turn since the last frame, taken off the pan before it shows as error.
+  if (config_.yaw_feedforward && last_yaw_rad_ && config_.pan_rad_per_cnt > 0) {
+    t.yaw_ff_cnt = -geometry::wrap_pi(vehicle_yaw_rad - *last_yaw_rad_) / config_.pan_rad_per_cnt;
+  }
+  last_yaw_rad_ = vehicle_yaw_rad;
+
   t.pan_move_cnt = run(*pan, t.err_u_px, t.derr_u_px);
   t.tilt_move_cnt = run(*tilt, t.err_v_px, t.derr_v_px);
-  pan_cmd_ = std::clamp(pan_cmd_ + t.pan_move_cnt, config_.pan_min_cmd, config_.pan_max_cmd);
+  pan_cmd_ = std::clamp(pan_cmd_ + t.pan_move_cnt + t.yaw_ff_cnt, config_.pan_min_cmd,
+                        config_.pan_max_cmd);
   tilt_cmd_ = std::clamp(tilt_cmd_ + t.tilt_move_cnt, config_.tilt_min_cmd, config_.tilt_max_cmd);
   t.pan_cmd = pan_cmd_;
   t.tilt_cmd = tilt_cmd_;
 
-  // At a pan limit with the target still beyond it: the vehicle has to turn.
+  // Hand-over: far off centre with the target on that side (or at a limit with the target
+  // beyond it), the vehicle has to turn; back near the centre, the yaw goes back to the pilot.
+  const double centre = (config_.pan_min_cmd + config_.pan_max_cmd) / 2;
+  const double off_rad = (pan_cmd_ - centre) * config_.pan_rad_per_cnt;
   const bool at_right = pan_cmd_ >= config_.pan_max_cmd - config_.pan_limit_margin_cmd;
   const bool at_left = pan_cmd_ <= config_.pan_min_cmd + config_.pan_limit_margin_cmd;
-  t.heading_by_pan_limit = (at_right && t.err_u_px > 0) || (at_left && t.err_u_px < 0);
-  t.heading_engaged = config_.heading_enabled || t.heading_by_pan_limit;
+  const bool beyond = (at_right && t.err_u_px > 0) || (at_left && t.err_u_px < 0) ||
+                      (off_rad > config_.handover_engage_rad && t.err_u_px >= 0) ||
+                      (off_rad < -config_.handover_engage_rad && t.err_u_px <= 0);
+  if (beyond) handover_ = true;
+  if (std::abs(off_rad) < config_.handover_release_rad) handover_ = false;
+  t.heading_by_pan_limit = handover_;
+  t.heading_engaged = config_.heading_enabled || handover_;
+  t.bearing_u_px = t.err_u_px + config_.pan_px_per_cnt * (pan_cmd_ - centre);
   if (t.heading_engaged) {
-    t.heading_change_rad = run(*heading, t.err_u_px, t.derr_u_px);
+    t.heading_change_rad = run(*heading, t.bearing_u_px, t.derr_u_px);
     heading_cmd_rad_ = geometry::wrap_pi(vehicle_yaw_rad + t.heading_change_rad);
   }
-  // Leaving the pan limit without the operator's switch hands the yaw back to the pilot.
+  // Off the hand-over without the operator's switch: the yaw goes back to the pilot.
   if (!t.heading_engaged) heading_cmd_rad_.reset();
   t.heading_cmd_rad = heading_cmd_rad_;
   return t;

@@ -3,13 +3,22 @@
 /// tracking frame, the target's pixel error from the image centre and its change since the last
 /// frame go into the three fuzzy controllers in parallel. Pan and tilt outputs move the
 /// platform's servos (counts of the 0..255 scale, clamped to the platform's limits); the heading
-/// output is a heading change for the vehicle's flight controller. Heading control is switched
-/// on by the operator, and takes over by itself while the platform sits at a pan limit with the
-/// target still beyond it (the target is going behind the vehicle).
+/// output is a heading change for the vehicle's flight controller.
+///
+/// Two additions to the paper's loop, measured in tests/closed_loop (docs/tracking-and-control.md):
+/// - Yaw feed-forward: the vehicle's heading change since the last frame is taken off the pan
+///   command (a hand-flown 60°/s turn is 24 px/frame of image motion, which the pan controller
+///   alone follows ~150 px behind). Roll and pitch are not compensated: tick() gets no attitude.
+/// - Heading hand-over: heading control is switched on by the operator, and also takes over by
+///   itself once the pan is more than `handover_engage_rad` off centre with the target on that
+///   side; it hands the yaw back when the pan is within `handover_release_rad` of centre. While
+///   engaged, the heading controller's error input is the target's bearing from the vehicle's
+///   nose in image pixels, err_u + pan_px_per_cnt * (pan - centre), so the vehicle turns to
+///   face the target and the platform returns toward its centre instead of resting at a limit.
 ///
 /// No target → hold: the servo commands stay where they are, the heading stays at its last
-/// command, and the error history restarts so the first frame after re-acquisition has no
-/// derivative kick.
+/// command, and the error and yaw history restart so the first frame after re-acquisition has
+/// no derivative or feed-forward kick.
 ///
 /// Pure and real-time: tick() does not allocate. Thread-safety: one thread ticks; the
 /// ControllerSet may be changed from any thread (a tick uses one snapshot per controller).
@@ -30,18 +39,29 @@ struct ServoConfig {
   /// Within this many counts of a pan limit the platform counts as "at the limit".
   double pan_limit_margin_cmd = 2;
   bool heading_enabled = false;  ///< the operator's switch
+  /// The platform: pan radians per servo count (0..255 over 180°) and image pixels per pan
+  /// count (focal length in px times that: 686 px × π/255 for the 50° cam_track).
+  double pan_rad_per_cnt = 3.14159265358979323846 / 255;
+  double pan_px_per_cnt = 8.45;
+  bool yaw_feedforward = true;
+  /// Hand-over: engage beyond this pan angle off centre (target on that side), release within
+  /// the second.
+  double handover_engage_rad = 60 * 3.14159265358979323846 / 180;
+  double handover_release_rad = 20 * 3.14159265358979323846 / 180;
 };
 
 struct ServoTick {
   bool target = false;                  ///< a target centre was given this frame
   double err_u_px = 0, err_v_px = 0;    ///< target centre minus image centre (+ right, + down)
   double derr_u_px = 0, derr_v_px = 0;  ///< change since the previous frame with a target
+  double yaw_ff_cnt = 0;    ///< pan feed-forward for the vehicle's heading change (counts)
+  double bearing_u_px = 0;  ///< heading controller's error input: err_u + pan offset (px)
   double pan_move_cnt = 0, tilt_move_cnt = 0;  ///< controller outputs (0 when holding)
   double pan_cmd = 0, tilt_cmd = 0;            ///< the servo commands now, 0..255
   bool heading_engaged = false;                ///< the heading controller drives the yaw
-  bool heading_by_pan_limit = false;           ///< ... because pan is at a limit
-  double heading_change_rad = 0;               ///< controller output (0 when not engaged)
-  std::optional<double> heading_cmd_rad;       ///< yaw to hold; nullopt = leave it to the pilot
+  bool heading_by_pan_limit = false;      ///< ... because of the hand-over (pan far off centre)
+  double heading_change_rad = 0;          ///< controller output (0 when not engaged)
+  std::optional<double> heading_cmd_rad;  ///< yaw to hold; nullopt = leave it to the pilot
   std::uint64_t pan_version = 0, tilt_version = 0, heading_version = 0;
 };
 
@@ -65,7 +85,9 @@ class Servoing {
   ServoConfig config_;
   double pan_cmd_, tilt_cmd_;
   std::optional<std::pair<double, double>> last_err_;
+  std::optional<double> last_yaw_rad_;
   std::optional<double> heading_cmd_rad_;
+  bool handover_ = false;  ///< the hand-over holds the yaw
 };
 
 }  // namespace vireo::control

@@ -439,6 +439,7 @@ std::string Agent::open_loops(io::FrameSource& source) {
     tc.lockstep = lockstep;
     tc.estimates_dir = options_.estimates_dir;
     tc.select = options_.select;
+    tc.heading_control = options_.heading_control;
     auto loop = TrackingLoop::create(
         cameras[static_cast<std::size_t>(k)], *controllers_, source.actuators(), tc,
         [this](const TrackingState& m) { publish(m); },

@@ -164,6 +164,9 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
         auto s = parse_select(text);
         return s ? std::string() : s.error();
       });
+  app.add_flag("--heading-control", o.heading_control,
+               "start with heading control on: the heading controller turns the vehicle towards "
+               "the target (the operator's switch; set_heading_control changes it)");
   app.add_flag("--progress", o.progress,
                "show progress (frames, rate, time left) even when stderr is not a terminal");
 

@@ -41,6 +41,7 @@ struct AgentOptions {
   double state_rate_hz = 20;  ///< VehicleState messages per second
   std::optional<std::filesystem::path> estimates_dir;  ///< --estimates: one CSV per loop
   std::optional<ScriptedSelect> select;                ///< --select
+  bool heading_control = false;  ///< --heading-control: the heading controller may turn the vehicle
 
   std::string listen = "0.0.0.0:47800";
   std::vector<std::string> gs;  ///< ground stations to push to without waiting to hear them

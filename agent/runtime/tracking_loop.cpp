@@ -59,6 +59,7 @@ TrackingLoop::TrackingLoop(const io::CameraInfo& camera, const control::Controll
       config_(std::move(config)),
       publish_(std::move(publish)),
       log_(std::move(log)),
+      heading_enabled_(config_.heading_control),
       worker_(std::make_unique<LoopWorker>("tracking", camera.rate_hz > 0 ? 1 / camera.rate_hz : 1,
                                            config_.lockstep)) {}
 
@@ -122,6 +123,14 @@ std::string TrackingLoop::apply_selection(const cv::Rect2d& box,
   cfg.image_width_px = camera_.width;
   cfg.image_height_px = camera_.height;
   cfg.heading_enabled = heading_enabled_;
+  // The platform's scale, for the yaw feed-forward and the hand-over: radians per servo count
+  // from the mount's range, pixels per count from the camera's focal length.
+  if (camera_.pantilt && camera_.pantilt->pan_max_rad > camera_.pantilt->pan_min_rad) {
+    cfg.pan_rad_per_cnt = (camera_.pantilt->pan_max_rad - camera_.pantilt->pan_min_rad) / 255;
+  }
+  if (camera_.model == io::CameraInfo::Model::pinhole && camera_.intrinsics.size() == 4) {
+    cfg.pan_px_per_cnt = std::abs(camera_.intrinsics[0]) * cfg.pan_rad_per_cnt;
+  }
   servo_ = std::make_unique<control::Servoing>(controllers_, cfg, last_pantilt_cmd_[0],
                                                last_pantilt_cmd_[1]);
   return {};

@@ -34,6 +34,7 @@ struct TrackingLoopConfig {
   bool lockstep = false;
   std::optional<std::filesystem::path> estimates_dir;
   std::optional<ScriptedSelect> select;  ///< --select (this camera's)
+  bool heading_control = false;          ///< --heading-control: the operator's switch at start
 };
 
 class TrackingLoop {
@@ -90,7 +91,7 @@ class TrackingLoop {
   tracking::FrameRing ring_;
   tracking::Tracker tracker_;
   std::unique_ptr<control::Servoing> servo_;  ///< made at the first selection
-  bool heading_enabled_ = false;
+  bool heading_enabled_;
   bool heading_commanded_ = false;               ///< the actuators hold our heading now
   double last_pantilt_cmd_[2] = {127.5, 127.5};  ///< the platform's commands as of the last frame
 

@@ -297,10 +297,11 @@ TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
   auto r = command(CommandKind::select_template, protocol::encode_struct(sel));
   EXPECT_EQ(r.status, Status::rejected);
   EXPECT_EQ(r.reason.rfind("select_template: ", 0), 0u) << r.reason;
-  sel.x_px = 290;
-  sel.y_px = 210;
-  sel.width_px = 60;
-  sel.height_px = 60;
+  // A box around the mark (about 25 px across at the start), not much background.
+  sel.x_px = 301;
+  sel.y_px = 220;
+  sel.width_px = 36;
+  sel.height_px = 36;
   sel.camera = "cam_omni";
   r = command(CommandKind::select_template, protocol::encode_struct(sel));
   EXPECT_EQ(r.reason, "select_template: camera 'cam_omni' is not the tracking camera (cam_track)");
@@ -339,7 +340,7 @@ TEST(VireoAgentTracking, ScriptedSelectionAtMaxSpeedGivesTheSameCsvTwice) {
     const auto out = dir.path() / ("run" + std::to_string(run));
     auto r = run_agent(
         {"--no-link", "--source", "sim", "--scenario", "manual", "--speed", "max", "--duration",
-         "4", "--estimates", out.string(), "--select", "cam_track:290,210,60,60@0.5"},
+         "4", "--estimates", out.string(), "--select", "cam_track:301,220,36,36@0.5"},
         60s);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("--select: template taken at 0.5"), std::string::npos) << r.err;

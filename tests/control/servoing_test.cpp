@@ -1,5 +1,6 @@
 // The servoing tick: signs, clamping at the platform's limits, hold on target loss without jumps,
-// heading control on the operator's switch and at the pan limit, and live controller swaps.
+// heading control on the operator's switch and by hand-over, the yaw feed-forward, and live
+// controller swaps.
 #include "control/servoing.h"
 
 #include <gtest/gtest.h>
@@ -105,22 +106,55 @@ TEST(Servoing, CommandsStayInsideThePlatformLimits) {
   EXPECT_DOUBLE_EQ(s.tilt_cmd(), 100);
 }
 
-TEST(Servoing, HeadingTakesOverAtThePanLimitAndHandsBackWhenOffIt) {
+TEST(Servoing, HeadingTakesOverFarOffCentreAndHandsBackNearTheCentre) {
   auto set = defaults();
   Servoing s(*set, {}, 254, 150);  // heading switched off by the operator
   const ServoTick t = s.tick(Px{600, 240}, 1.0);
   EXPECT_DOUBLE_EQ(t.pan_cmd, 255);
   EXPECT_TRUE(t.heading_by_pan_limit);
   EXPECT_TRUE(t.heading_engaged);
-  EXPECT_GT(t.heading_change_rad, 0);  // the target is to the right: turn right
+  // The bearing from the nose: the image error plus the pan's 90° (127.5 counts) off centre.
+  EXPECT_NEAR(t.bearing_u_px, 280 + 127.5 * 8.45, 1e-9);
+  EXPECT_GT(t.heading_change_rad, 0.25);  // the target is far right: turn right, hard
   ASSERT_TRUE(t.heading_cmd_rad.has_value());
   EXPECT_NEAR(*t.heading_cmd_rad, 1.0 + t.heading_change_rad, 1e-12);
-  // At the limit but the target now left of centre: pan comes off the limit, yaw goes back.
-  const ServoTick u = s.tick(Px{100, 240}, 1.1);
-  EXPECT_LT(u.pan_cmd, 255);
-  EXPECT_FALSE(u.heading_by_pan_limit);
-  EXPECT_FALSE(u.heading_engaged);
-  EXPECT_FALSE(u.heading_cmd_rad.has_value());
+  // The vehicle turns right 0.05 rad per frame: the pan comes back (feed-forward and the error),
+  // the hand-over holds the yaw until the pan is within 20° of centre, then lets go.
+  double yaw = 1.0;
+  int released_at = -1;
+  for (int k = 1; k < 60 && released_at < 0; ++k) {
+    yaw += 0.05;
+    const ServoTick u = s.tick(Px{320, 240}, yaw);
+    const double off_deg = (u.pan_cmd - 127.5) * 180 / 255;
+    if (!u.heading_engaged) {
+      released_at = k;
+      EXPECT_LT(off_deg, 20);
+      EXPECT_FALSE(u.heading_cmd_rad.has_value());
+    } else {
+      EXPECT_GE(off_deg, 20 - 0.05 * 180 / M_PI) << k;
+    }
+  }
+  EXPECT_GT(released_at, 0);
+}
+
+TEST(Servoing, VehicleTurnIsTakenOffThePan) {
+  auto set = defaults();
+  Servoing s(*set, {}, 127.5, 150);
+  s.tick(Px{320, 240}, 0.0);
+  // The vehicle turned 0.1 rad right with the target centred: the pan turns 0.1 rad left.
+  const ServoTick t = s.tick(Px{320, 240}, 0.1);
+  EXPECT_NEAR(t.yaw_ff_cnt, -0.1 * 255 / M_PI, 1e-9);
+  EXPECT_NEAR(t.pan_cmd, 127.5 - 0.1 * 255 / M_PI, 1e-9);
+  // Across +-pi the short way.
+  Servoing w(*set, {}, 127.5, 150);
+  w.tick(Px{320, 240}, M_PI - 0.05);
+  EXPECT_NEAR(w.tick(Px{320, 240}, -M_PI + 0.05).yaw_ff_cnt, -0.1 * 255 / M_PI, 1e-9);
+  // Switched off: nothing.
+  ServoConfig off;
+  off.yaw_feedforward = false;
+  Servoing n(*set, off, 127.5, 150);
+  n.tick(Px{320, 240}, 0.0);
+  EXPECT_DOUBLE_EQ(n.tick(Px{320, 240}, 0.1).pan_cmd, 127.5);
 }
 
 TEST(Servoing, HeadingCommandWrapsAroundPi) {
@@ -143,7 +177,7 @@ TEST(Servoing, ASwappedControllerIsUsedFromTheNextTick) {
   // Version 2 doubles the output range: the same error moves the platform further.
   std::string text = read_text("pan.json");
   text.replace(text.find("\"version\": 1"), 12, "\"version\": 2");
-  text.replace(text.find("\"range\": [-20, 20]"), 18, "\"range\": [-40, 40]");
+  text.replace(text.find("\"range\": [-40, 40]"), 18, "\"range\": [-80, 80]");
   auto v = set->install("pan", text);
   ASSERT_TRUE(v.ok()) << v.error();
   s.reset();

@@ -66,7 +66,7 @@ TEST_F(Cli, CheckReportsAValidController) {
 TEST_F(Cli, CheckListsEveryProblemAndFails) {
   std::string text = slurp(kControllers / "pan.json");
   text.replace(text.find("[-320, 320]"), 11, "[320, -320]");
-  text.replace(text.find("\"NB NB NB NB NB NM NM\""), 22, "\"NB NB NB NB NB NM XX\"");
+  text.replace(text.find("\"NB NB NB NB NM NS ZE\""), 22, "\"NB NB NB NB NM NS XX\"");
   std::ofstream(dir_ / "bad.json") << text;
   const Outcome r = run("check " + (dir_ / "bad.json").string());
   EXPECT_EQ(r.status, 1);

@@ -1,0 +1,340 @@
+#include "closed_loop/harness.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "control/controller_set.h"
+#include "geometry/frames.h"
+#include "sim/simulator.h"
+
+namespace vireo::closed_loop {
+namespace {
+
+// Target extents (agent/render/targets.cpp): the mark is a 1.2 m pad, the van 5 x 2 x 2 m.
+constexpr double kMarkHalf_m = 0.6;
+constexpr double kVanHalfLength_m = 2.5, kVanHalfWidth_m = 1.0, kVanHeight_m = 2.0;
+
+struct Projection {
+  cv::Point2d centre_px;
+  cv::Rect2d box_px;  ///< bounding box of the target's corners
+};
+
+// The first target's true projection in a frame rendered from `world_T_camera`.
+std::optional<Projection> project(const sim::TargetState& t, const camera::PinholeCamera& cam,
+                                  const geometry::Pose& world_T_camera) {
+  const bool van = t.kind == sim::TargetKind::van;
+  const double hl = van ? kVanHalfLength_m : kMarkHalf_m, hw = van ? kVanHalfWidth_m : kMarkHalf_m;
+  const double h = van ? kVanHeight_m : 0.0;
+  const geometry::Pose camera_T_world = world_T_camera.inverse();
+  const auto c = cam.project(camera_T_world * (t.world_p_m + geometry::Vec3(0, 0, -h / 2)));
+  if (!c) return std::nullopt;
+  Projection p;
+  p.centre_px = {c->x(), c->y()};
+  const double cy = std::cos(t.yaw_rad), sy = std::sin(t.yaw_rad);
+  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+  for (int k = 0; k < 8; ++k) {
+    const double a = (k & 1 ? 1 : -1) * hl, b = (k & 2 ? 1 : -1) * hw;
+    const geometry::Vec3 w =
+        t.world_p_m + geometry::Vec3(a * cy - b * sy, a * sy + b * cy, k & 4 ? -h : 0.0);
+    const auto q = cam.project(camera_T_world * w);
+    if (!q) return std::nullopt;
+    u0 = std::min(u0, q->x());
+    v0 = std::min(v0, q->y());
+    u1 = std::max(u1, q->x());
+    v1 = std::max(v1, q->y());
+  }
+  p.box_px = {u0, v0, u1 - u0 + 1, v1 - v0 + 1};
+  return p;
+}
+
+cv::Rect2d grown(const cv::Rect2d& b, double scale, double min_px) {
+  const double w = std::max(b.width * scale, min_px), h = std::max(b.height * scale, min_px);
+  return {b.x + b.width / 2 - w / 2, b.y + b.height / 2 - h / 2, w, h};
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+AxisStats axis_stats(const std::vector<double>& v) {
+  AxisStats s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  double sum = 0, sq = 0;
+  for (double x : v) {
+    sum += x;
+    sq += x * x;
+    s.max_abs = std::max(s.max_abs, std::abs(x));
+  }
+  s.mean = sum / s.n;
+  s.rms = std::sqrt(sq / s.n);
+  s.std = std::sqrt(std::max(0.0, sq / s.n - s.mean * s.mean));
+  return s;
+}
+
+Metrics measure(const std::vector<FrameRecord>& frames, double from_s, double to_s) {
+  Metrics m;
+  std::vector<double> u, v, tu, tv, du, dv;
+  double sq = 0, run_start = -1, tracked = 0, held = 0, heading = 0;
+  double dt = frames.size() > 1 ? frames[1].t_s - frames[0].t_s : 1.0 / 30;
+  for (const FrameRecord& f : frames) {
+    if (f.t_s < from_s || f.t_s >= to_s) continue;
+    if (!m.lock_s && f.selected && f.state == tracking::TrackState::tracking) m.lock_s = f.t_s;
+    if (!m.lock_s || !f.selected) {
+      run_start = -1;
+      continue;
+    }
+    ++held;
+    if (f.tick.heading_engaged) ++heading;
+    if (f.truth_valid) {
+      u.push_back(f.err_u_px);
+      v.push_back(f.err_v_px);
+      const double r2 = f.err_u_px * f.err_u_px + f.err_v_px * f.err_v_px;
+      sq += r2;
+      m.max_px = std::max(m.max_px, std::sqrt(r2));
+    }
+    if (f.state == tracking::TrackState::tracking) {
+      ++tracked;
+      run_start = -1;
+      tu.push_back(f.trk_err_u_px);
+      tv.push_back(f.trk_err_v_px);
+      if (f.truth_valid) {
+        du.push_back(f.trk_u_px - f.true_u_px);
+        dv.push_back(f.trk_v_px - f.true_v_px);
+      }
+    } else {
+      if (run_start < 0) run_start = f.t_s;
+      const double len = f.t_s - run_start + dt;
+      if (len > m.longest_untracked_s) {
+        m.longest_untracked_s = len;
+        m.first_untracked_s = run_start;
+      }
+    }
+  }
+  m.u = axis_stats(u);
+  m.v = axis_stats(v);
+  m.trk_u = axis_stats(tu);
+  m.trk_v = axis_stats(tv);
+  m.drift_u = axis_stats(du);
+  m.drift_v = axis_stats(dv);
+  if (!u.empty()) m.rms_px = std::sqrt(sq / static_cast<double>(u.size()));
+  if (held > 0) {
+    m.tracked_fraction = tracked / held;
+    m.heading_engaged_fraction = heading / held;
+  }
+  return m;
+}
+
+bool heading_by_default(const sim::Scenario& scenario) {
+  return scenario.pilot == sim::PilotMode::manual;
+}
+
+RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
+  RunResult out;
+  out.scenario = scenario.name;
+  sim::Scenario sc = scenario;
+  int track = -1;
+  for (std::size_t i = 0; i < sc.cameras.size(); ++i) {
+    sc.cameras[i].enabled = sc.cameras[i].name == "cam_track";  // render only that one
+    if (sc.cameras[i].enabled) track = static_cast<int>(i);
+  }
+  if (track < 0) {
+    out.error = "scenario " + sc.name + " has no cam_track";
+    return out;
+  }
+  if (sc.targets.empty()) {
+    out.error = "scenario " + sc.name + " has no target";
+    return out;
+  }
+  std::map<std::string, std::string> texts = config.controller_json;
+  for (auto name : control::kSlotNames) {
+    const std::string slot(name);
+    if (!texts.count(slot)) texts[slot] = read_text(config.controllers_dir / (slot + ".json"));
+  }
+  auto controllers = control::ControllerSet::create(texts);
+  if (!controllers.ok()) {
+    out.error = "controllers: " + controllers.error();
+    return out;
+  }
+  sim::SimulatorOptions options;
+  options.seed = config.seed ? config.seed : sc.seed;
+  options.duration_s = config.duration_s;
+  sim::Simulator sim(sc, options);
+  const camera::PinholeCamera& cam = sc.cameras[static_cast<std::size_t>(track)].pinhole;
+
+  tracking::FrameRing ring;
+  tracking::Tracker tracker(config.tracker);
+  std::unique_ptr<control::Servoing> servo;
+  double onboard_yaw_rad = sc.start_yaw_rad;
+  double pantilt_cmd[2] = {sc.pantilt.initial_pan_cmd, sc.pantilt.initial_tilt_cmd};
+  double pantilt_rad[2] = {0, 0};
+  bool heading_commanded = false;
+  bool selected_once = false, released = false, reselected = false;
+  std::int64_t first_ns = -1;
+  cv::Mat image;
+
+  auto select = [&](const Projection& p, const tracking::RingFrame& f) {
+    const tracking::Selection s =
+        tracker.select(ring, grown(p.box_px, config.box_scale, config.min_box_px), f.frame_id);
+    if (!s.accepted) return "rejected: " + s.reason;
+    control::ServoConfig cfg;
+    cfg.image_width_px = cam.width;
+    cfg.image_height_px = cam.height;
+    cfg.heading_enabled = config.heading_enabled;
+    servo = std::make_unique<control::Servoing>(**controllers, cfg, pantilt_cmd[0], pantilt_cmd[1]);
+    return "accepted: " + std::to_string(s.features) + " features";
+  };
+
+  while (auto e = sim.next()) {
+    if (const auto* o = std::get_if<sim::OnboardSample>(&*e)) {
+      onboard_yaw_rad = geometry::euler_from_rotation(o->world_q_body.toRotationMatrix()).yaw_rad;
+      continue;
+    }
+    if (const auto* p = std::get_if<sim::PanTiltSample>(&*e)) {
+      pantilt_cmd[0] = p->pan_cmd;
+      pantilt_cmd[1] = p->tilt_cmd;
+      pantilt_rad[0] = p->pan_rad;
+      pantilt_rad[1] = p->tilt_rad;
+      continue;
+    }
+    const auto* f = std::get_if<sim::CameraFrame>(&*e);
+    if (!f || f->camera_index != track || f->image.empty()) continue;
+    if (first_ns < 0) first_ns = f->stamp_ns;
+    FrameRecord rec;
+    rec.t_s = static_cast<double>(f->stamp_ns - first_ns) * 1e-9;
+    rec.pan_rad = pantilt_rad[0];
+    rec.tilt_rad = pantilt_rad[1];
+    rec.yaw_rad =
+        geometry::euler_from_rotation(sim.truth_at(f->stamp_ns).world_q_body.toRotationMatrix())
+            .yaw_rad;
+    const auto truth = project(sim.targets_at(f->stamp_ns).front(), cam, f->world_T_camera);
+    if (truth) {
+      rec.truth_valid = true;
+      rec.true_u_px = truth->centre_px.x;
+      rec.true_v_px = truth->centre_px.y;
+      rec.err_u_px = rec.true_u_px - cam.width / 2.0;
+      rec.err_v_px = rec.true_v_px - cam.height / 2.0;
+    }
+
+    const bool occluded = config.occlude_s && truth && rec.t_s >= config.occlude_s->first &&
+                          rec.t_s < config.occlude_s->second;
+    if (occluded) {
+      f->image.copyTo(image);
+      cv::rectangle(image, grown(truth->box_px, 2.0, 48), cv::Scalar(110, 120, 115), cv::FILLED);
+      ring.push(image, f->stamp_ns, f->sequence);
+    } else {
+      ring.push(f->image, f->stamp_ns, f->sequence);
+    }
+
+    // Scripted operator commands, as TrackingLoop::select()/release() apply them.
+    if (!selected_once && rec.t_s >= config.select_at_s) {
+      selected_once = true;
+      out.selection = truth ? select(*truth, ring.newest()) : "no truth at the selection";
+      if (!servo) {
+        out.error = "selection at " + std::to_string(rec.t_s) + " s " + out.selection;
+        return out;
+      }
+    }
+    if (config.release_at_s && !released && rec.t_s >= *config.release_at_s) {
+      released = true;
+      tracker.release();
+      servo.reset();
+      if (heading_commanded) sim.release_heading();
+      heading_commanded = false;
+    }
+    if (config.reselect_at_s && released && !reselected && rec.t_s >= *config.reselect_at_s &&
+        truth) {
+      reselected = true;
+      select(*truth, ring.newest());
+    }
+
+    const tracking::TrackResult r = tracker.track(ring.newest());
+    rec.state = r.state;
+    rec.selected = servo != nullptr;
+    rec.features = r.features;
+    rec.match_score = r.match_score;
+    if (r.valid()) {
+      rec.trk_u_px = r.centre_px.x;
+      rec.trk_v_px = r.centre_px.y;
+      rec.trk_err_u_px = r.centre_px.x - cam.width / 2.0;
+      rec.trk_err_v_px = r.centre_px.y - cam.height / 2.0;
+    }
+    if (servo) {
+      std::optional<std::pair<double, double>> target;
+      if (r.valid()) target = std::make_pair(r.centre_px.x, r.centre_px.y);
+      rec.tick = servo->tick(target, onboard_yaw_rad);
+      sim.command_pantilt(rec.tick.pan_cmd, rec.tick.tilt_cmd);
+      if (rec.tick.heading_cmd_rad) {
+        sim.command_heading(*rec.tick.heading_cmd_rad);
+        heading_commanded = true;
+      } else if (heading_commanded) {
+        sim.release_heading();
+        heading_commanded = false;
+      }
+    } else {
+      rec.tick.pan_cmd = pantilt_cmd[0];
+      rec.tick.tilt_cmd = pantilt_cmd[1];
+    }
+    out.frames.push_back(rec);
+  }
+  out.metrics = measure(out.frames);
+  return out;
+}
+
+std::string table(const RunResult& r) {
+  const Metrics& m = r.metrics;
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(1);
+  auto row = [&s](const char* name, const AxisStats& a) {
+    s << "| " << name << " | " << a.mean << " | " << a.std << " | " << a.rms << " | " << a.max_abs
+      << " |\n";
+  };
+  s << "| " << r.scenario << " (px) | mean | std | RMS | max abs |\n|---|---|---|---|---|\n";
+  row("err_u (true)", m.u);
+  row("err_v (true)", m.v);
+  row("err_u (tracker)", m.trk_u);
+  row("err_v (tracker)", m.trk_v);
+  row("tracker - truth, u", m.drift_u);
+  row("tracker - truth, v", m.drift_v);
+  s << "\nlock at " << (m.lock_s ? *m.lock_s : -1.0) << " s; true error after lock: RMS "
+    << m.rms_px << " px, max " << m.max_px << " px; tracked " << 100 * m.tracked_fraction
+    << " %; longest stretch not tracking " << m.longest_untracked_s << " s";
+  if (m.longest_untracked_s > 0) s << " (from " << m.first_untracked_s << " s)";
+  s << "; heading engaged " << 100 * m.heading_engaged_fraction << " % of the frames\n";
+  return s.str();
+}
+
+std::string csv(const RunResult& r) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "t_s,state,selected,true_u_px,true_v_px,err_u_px,err_v_px,trk_err_u_px,trk_err_v_px,"
+       "features,match_score,derr_u_px,derr_v_px,pan_move_cnt,tilt_move_cnt,pan_cmd,tilt_cmd,"
+       "pan_rad,tilt_rad,heading_engaged,heading_by_pan_limit,heading_change_rad,yaw_rad\n";
+  for (const FrameRecord& f : r.frames) {
+    const bool trk = f.state == tracking::TrackState::tracking;
+    const double nan = std::nan("");
+    s << f.t_s << ',' << tracking::to_string(f.state) << ',' << f.selected << ','
+      << (f.truth_valid ? f.true_u_px : nan) << ',' << (f.truth_valid ? f.true_v_px : nan) << ','
+      << (f.truth_valid ? f.err_u_px : nan) << ',' << (f.truth_valid ? f.err_v_px : nan) << ','
+      << (trk ? f.trk_err_u_px : nan) << ',' << (trk ? f.trk_err_v_px : nan) << ',' << f.features
+      << ',' << f.match_score << ',' << f.tick.derr_u_px << ',' << f.tick.derr_v_px << ','
+      << f.tick.pan_move_cnt << ',' << f.tick.tilt_move_cnt << ',' << f.tick.pan_cmd << ','
+      << f.tick.tilt_cmd << ',' << f.pan_rad << ',' << f.tilt_rad << ',' << f.tick.heading_engaged
+      << ',' << f.tick.heading_by_pan_limit << ',' << f.tick.heading_change_rad << ',' << f.yaw_rad
+      << '\n';
+  }
+  return s.str();
+}
+
+}  // namespace vireo::closed_loop

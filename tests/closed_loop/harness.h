@@ -1,0 +1,107 @@
+/// @file
+/// Closed-loop runs of the tracking loop in the simulator, with truth: sim::Simulator +
+/// tracking::FrameRing + tracking::Tracker + control::Servoing in lock-step, wired as
+/// runtime::TrackingLoop wires them (the tracker's centre into the servoing tick, its commands
+/// into the simulator's pan-tilt and heading), with only cam_track rendered.
+///
+/// The template is taken from the target's TRUE projection at a given time (a box around the
+/// projected target), and every frame records what the tracker saw next to what was true: the
+/// target's projection through the camera's true pose and the pinhole model. From those, the
+/// figures of issue 7's bars: pixel error after lock (mean, std, RMS, max per axis, the paper's
+/// Table 3) and the longest stretch without tracking.
+///
+/// Scripted events for the tests: release and re-select the template (the paper's deselect /
+/// reselect), and an occluder painted over the target in the frames (loss and re-acquisition).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/servoing.h"
+#include "sim/scenario.h"
+#include "tracking/tracker.h"
+
+namespace vireo::closed_loop {
+
+struct RunConfig {
+  double duration_s = 20;
+  double select_at_s = 0.2;  ///< the template is taken from the frame at this time
+  /// The box: the projected target's extent grown by this factor, at least min_box_px a side.
+  double box_scale = 1.5;
+  double min_box_px = 32;
+  bool heading_enabled = false;         ///< the operator's switch (control::ServoConfig)
+  std::optional<double> release_at_s;   ///< release the template here ...
+  std::optional<double> reselect_at_s;  ///< ... and select it again (true projection) here
+  /// Paint the target's image region grey in the frames of [from, to) (an occluder).
+  std::optional<std::pair<double, double>> occlude_s;
+  std::uint64_t seed = 0;  ///< 0: the scenario's
+  tracking::TrackerConfig tracker;
+  /// Controller texts by slot; a missing slot is read from controllers_dir/<slot>.json.
+  std::map<std::string, std::string> controller_json;
+  std::filesystem::path controllers_dir;
+};
+
+/// One tracking-camera frame.
+struct FrameRecord {
+  double t_s = 0;
+  tracking::TrackState state = tracking::TrackState::idle;
+  bool selected = false;                ///< a template is held (after selection, before release)
+  bool truth_valid = false;             ///< the target is in front of the camera
+  double true_u_px = 0, true_v_px = 0;  ///< the target's true projection
+  double trk_u_px = 0, trk_v_px = 0;    ///< the tracker's centre (valid while tracking)
+  double err_u_px = 0, err_v_px = 0;    ///< true projection minus image centre
+  double trk_err_u_px = 0, trk_err_v_px = 0;  ///< tracker centre minus image centre
+  int features = 0;
+  double match_score = 0;
+  control::ServoTick tick;           ///< controller inputs, outputs, servo commands, heading
+  double pan_rad = 0, tilt_rad = 0;  ///< the servos' true angles at the frame
+  double yaw_rad = 0;                ///< the vehicle's true heading at the frame
+};
+
+struct AxisStats {
+  double mean = 0, std = 0, rms = 0, max_abs = 0;
+  int n = 0;
+};
+AxisStats axis_stats(const std::vector<double>& v);
+
+struct Metrics {
+  std::optional<double> lock_s;    ///< the first tracked frame after the (first) selection
+  AxisStats u, v;                  ///< true error after lock (frames with a template)
+  AxisStats trk_u, trk_v;          ///< the tracker's error (tracked frames after lock)
+  AxisStats drift_u, drift_v;      ///< tracker centre minus true projection (tracked frames)
+  double rms_px = 0;               ///< sqrt(mean(err_u^2 + err_v^2)) after lock
+  double max_px = 0;               ///< max |(err_u, err_v)| after lock
+  double longest_untracked_s = 0;  ///< longest stretch not tracking while a template is held
+  double tracked_fraction = 0;
+  double heading_engaged_fraction = 0;
+  double first_untracked_s = -1;  ///< start of the longest stretch
+};
+
+struct RunResult {
+  std::string scenario;
+  std::string error;      ///< why the run could not be made (bad scenario, selection rejected)
+  std::string selection;  ///< the tracker's answer to the first selection
+  std::vector<FrameRecord> frames;
+  Metrics metrics;
+};
+
+/// Whether the operator's heading switch is on for this scenario by default (the tool's
+/// `--heading auto`): see docs/tracking-and-control.md, "Heading hand-over".
+bool heading_by_default(const sim::Scenario& scenario);
+
+/// Runs `scenario` in closed loop. Never throws for expected failures: see RunResult::error.
+RunResult run(const sim::Scenario& scenario, const RunConfig& config);
+
+/// Metrics over frames with t in [from_s, to_s) (the whole run by default).
+Metrics measure(const std::vector<FrameRecord>& frames, double from_s = 0, double to_s = 1e300);
+
+/// The Table 3 block ("| err_u_px | mean | std | RMS | max |") for one run, markdown.
+std::string table(const RunResult& r);
+/// Per-frame CSV (header + rows).
+std::string csv(const RunResult& r);
+
+}  // namespace vireo::closed_loop
