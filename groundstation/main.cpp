@@ -34,5 +34,21 @@ int main(int argc, char** argv) {
   const QString agent = QString::fromStdString(parsed.options->agent);
   const QString key = QString::fromStdString(parsed.options->key_file);
   QTimer::singleShot(0, &window, [&window, agent, key] { window.startup(agent, key); });
-  return app.exec();
+  int exit_code = 0;
+  if (const QString shot = QString::fromStdString(parsed.options->screenshot_file);
+      !shot.isEmpty()) {
+    const int after_ms = static_cast<int>(parsed.options->screenshot_after_s * 1000);
+    QTimer::singleShot(after_ms, &window, [&window, &exit_code, shot] {
+      if (window.grab().save(shot, "PNG")) {
+        std::fprintf(stderr, "vireo-groundstation: screenshot saved to %s\n", qPrintable(shot));
+      } else {
+        std::fprintf(stderr, "vireo-groundstation: cannot write %s\n", qPrintable(shot));
+        exit_code = 1;
+      }
+      window.close();
+      QApplication::quit();
+    });
+  }
+  const int code = app.exec();
+  return exit_code ? exit_code : code;
 }

@@ -9,14 +9,6 @@ constexpr const char* kHeader =
     "timestamp_ns,roll_rad,pitch_rad,yaw_rad,valid,roll_pitch_valid,yaw_valid,points_used,"
     "residual_rad,compass_score,reason";
 
-// A reason for the CSV: no commas or quotes inside the field.
-std::string csv_text(std::string s) {
-  for (char& c : s) {
-    if (c == ',' || c == '"' || c == '\n') c = ';';
-  }
-  return s;
-}
-
 }  // namespace
 
 protocol::Result<std::unique_ptr<AttitudeLoop>, std::string> AttitudeLoop::create(

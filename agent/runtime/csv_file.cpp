@@ -44,4 +44,11 @@ std::string csv_number(double v) {
   return buffer;
 }
 
+std::string csv_text(std::string text) {
+  for (char& c : text) {
+    if (c == ',' || c == '"' || c == '\n') c = ';';
+  }
+  return text;
+}
+
 }  // namespace vireo::runtime

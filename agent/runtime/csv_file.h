@@ -38,5 +38,7 @@ class CsvFile {
 
 /// "%.9g" of a double, "nan" for NaN: enough digits to read the value back.
 std::string csv_number(double v);
+/// Free text (a reason) as one field: commas, quotes and newlines become ';'.
+std::string csv_text(std::string text);
 
 }  // namespace vireo::runtime

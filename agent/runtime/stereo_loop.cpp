@@ -8,13 +8,6 @@ namespace {
 constexpr const char* kHeader =
     "timestamp_ns,height_m,x_m,y_m,yaw_rad,valid,motion_valid,matches,inliers,residual_m,reason";
 
-std::string csv_text(std::string s) {
-  for (char& c : s) {
-    if (c == ',' || c == '"' || c == '\n') c = ';';
-  }
-  return s;
-}
-
 }  // namespace
 
 protocol::Result<std::unique_ptr<StereoLoop>, std::string> StereoLoop::create(

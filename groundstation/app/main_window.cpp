@@ -18,8 +18,12 @@
 #include "app/link_panel.h"
 #include "app/settings.h"
 #include "app/vehicle_view.h"
+#include "charts/charts_view.h"
 #include "link/command_text.h"
 #include "link/link_worker.h"
+#include "live/live_panel.h"
+#include "live/thumbnail_controls.h"
+#include "live/thumbnail_view.h"
 #include "protocol/codec.h"
 
 namespace vireo::gsapp {
@@ -32,8 +36,8 @@ const QString kStateKey = QStringLiteral("window/state");
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Vireo ground station"));
   worker_ = new gslink::LinkWorker(this);
-  vehicle_view_ = new VehicleView(this);
-  setCentralWidget(vehicle_view_);
+  live_ = new gslive::LivePanel(this);
+  setCentralWidget(live_);
   buildDocks();
   buildMenus();
   status_label_ = new QLabel(tr("not connected"), this);
@@ -46,7 +50,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             last_health_rate_hz_ = h.health_rate_hz;
             vehicle_view_->showHealth(h);
             link_panel_->showAgentHealth(h);
+            live_->controls()->showAgentSettings(h.cameras, h.thumbnails);
           });
+  connect(worker_, &gslink::LinkWorker::vehicleStateReceived, charts_,
+          &gscharts::ChartsView::addVehicleState);
+  connect(worker_, &gslink::LinkWorker::thumbnailReceived, live_->view(),
+          &gslive::ThumbnailView::showThumbnail);
+  connect(live_->controls(), &gslive::ThumbnailControls::requested, this,
+          &MainWindow::requestThumbnails);
   connect(worker_, &gslink::LinkWorker::commandReport, this, &MainWindow::onCommandReport);
   connect(worker_, &gslink::LinkWorker::linkFailed, this, [this](const QString& reason) {
     link_panel_->showNotConnected();
@@ -80,9 +91,25 @@ void MainWindow::buildDocks() {
   link_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   link_dock_->setWidget(link_scroll);
   link_dock_->setMinimumWidth(link_panel_->minimumSizeHint().width() + 24);
-  // The link panel takes the whole left side; the event log sits under the vehicle view.
+  // The link panel takes the whole left side, the charts the whole right side; the event log
+  // sits under the live picture.
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   addDockWidget(Qt::LeftDockWidgetArea, link_dock_);
+
+  vehicle_view_ = new VehicleView(this);
+  vehicle_dock_ = new QDockWidget(tr("Vehicle"), this);
+  vehicle_dock_->setObjectName(QStringLiteral("vehicleDock"));
+  vehicle_dock_->setWidget(vehicle_view_);
+  addDockWidget(Qt::LeftDockWidgetArea, vehicle_dock_);
+  tabifyDockWidget(link_dock_, vehicle_dock_);
+  link_dock_->raise();
+
+  charts_ = new gscharts::ChartsView(this);
+  charts_dock_ = new QDockWidget(tr("Charts"), this);
+  charts_dock_->setObjectName(QStringLiteral("chartsDock"));
+  charts_dock_->setWidget(charts_);
+  addDockWidget(Qt::RightDockWidgetArea, charts_dock_);
 
   event_log_ = new EventLog(this);
   log_dock_ = new QDockWidget(tr("Event log"), this);
@@ -90,7 +117,7 @@ void MainWindow::buildDocks() {
   log_dock_->setWidget(event_log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
   resizeDocks({log_dock_}, {200}, Qt::Vertical);
-  resizeDocks({link_dock_}, {470}, Qt::Horizontal);
+  resizeDocks({link_dock_, charts_dock_}, {400, 420}, Qt::Horizontal);
 }
 
 void MainWindow::buildMenus() {
@@ -117,6 +144,8 @@ void MainWindow::buildMenus() {
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(link_dock_->toggleViewAction());
+  view->addAction(vehicle_dock_->toggleViewAction());
+  view->addAction(charts_dock_->toggleViewAction());
   view->addAction(log_dock_->toggleViewAction());
   view->addSeparator();
   view->addAction(tr("&Reset layout"), this, [this] { restoreState(default_state_); });
@@ -184,7 +213,7 @@ QString MainWindow::connectToAgent(const QString& agent, const QString& key_file
 void MainWindow::connectToTarget(const gslink::LinkTarget& target) {
   auto settings = open_settings();
   save_connection(*settings, {target.agent_text, target.key_file});
-  vehicle_view_->clear();
+  clearLiveData();
   link_panel_->showNotConnected();
   worker_->connectTo(target);
   setWindowTitle(tr("Vireo ground station - agent %1").arg(target.agent_text));
@@ -194,7 +223,7 @@ void MainWindow::connectToTarget(const gslink::LinkTarget& target) {
 void MainWindow::disconnectFromAgent() {
   worker_->disconnectFromAgent();
   link_panel_->showNotConnected();
-  vehicle_view_->clear();
+  clearLiveData();
   setWindowTitle(tr("Vireo ground station"));
   status_label_->setText(tr("not connected"));
 }
@@ -235,6 +264,23 @@ void MainWindow::requestHealthRate(double rate_hz) {
   body.rate_hz = static_cast<float>(rate_hz);
   worker_->sendCommand(protocol::CommandKind::set_health_rate, protocol::encode_struct(body),
                        description);
+}
+
+void MainWindow::requestThumbnails(const protocol::SetThumbnails& s) {
+  const QString description = QStringLiteral("set_thumbnails %1 %2 px q%3 %4 Hz")
+                                  .arg(QString::fromStdString(s.camera))
+                                  .arg(s.max_width)
+                                  .arg(s.quality)
+                                  .arg(QString::number(s.rate_hz, 'g', 4));
+  log("> command " + description + " requested");
+  worker_->sendCommand(protocol::CommandKind::set_thumbnails, protocol::encode_struct(s),
+                       description);
+}
+
+void MainWindow::clearLiveData() {
+  vehicle_view_->clear();
+  live_->view()->clear();
+  charts_->clear();
 }
 
 void MainWindow::onSnapshot(const gslink::LinkSnapshot& s) {

@@ -1,6 +1,7 @@
 /// @file
-/// The ground station's main window: the "Vehicle" view in the centre, the "Link" panel and the
-/// "Event log" as docks (layout and geometry saved on close, restored on start), and the Link
+/// The ground station's main window: the live picture with its thumbnail controls in the centre;
+/// the "Link" panel and the "Vehicle" health (tabbed, left), the "Charts" (right) and the "Event
+/// log" (bottom) as docks (layout and geometry saved on close, restored on start); and the Link
 /// menu (connect, disconnect, commands).
 #pragma once
 
@@ -11,6 +12,7 @@
 #include "link/command_report.h"
 #include "link/link_snapshot.h"
 #include "link/link_target.h"
+#include "protocol/schema.h"
 
 class QCloseEvent;
 class QDockWidget;
@@ -18,6 +20,12 @@ class QLabel;
 
 namespace vireo::gslink {
 class LinkWorker;
+}
+namespace vireo::gslive {
+class LivePanel;
+}
+namespace vireo::gscharts {
+class ChartsView;
 }
 
 namespace vireo::gsapp {
@@ -46,10 +54,14 @@ class MainWindow : public QMainWindow {
   void openConnectionDialog(const QString& error = {});
   /// Sends CommandKind::set_health_rate; the request and, later, the agent's ack are logged.
   void requestHealthRate(double rate_hz);
+  /// Sends CommandKind::set_thumbnails (what the thumbnail controls ask for); logged the same way.
+  void requestThumbnails(const protocol::SetThumbnails& settings);
 
   LinkPanel* linkPanel() const { return link_panel_; }
   EventLog* eventLog() const { return event_log_; }
   VehicleView* vehicleView() const { return vehicle_view_; }
+  gslive::LivePanel* livePanel() const { return live_; }
+  gscharts::ChartsView* chartsView() const { return charts_; }
   gslink::LinkWorker* linkWorker() const { return worker_; }
   /// The last command report received (for tests and the status bar).
   const gslink::CommandReport& lastCommandReport() const { return last_report_; }
@@ -59,6 +71,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  void clearLiveData();
   void buildMenus();
   void restoreLayout();
   void saveLayout();
@@ -69,6 +82,10 @@ class MainWindow : public QMainWindow {
 
   gslink::LinkWorker* worker_ = nullptr;
   VehicleView* vehicle_view_ = nullptr;
+  gslive::LivePanel* live_ = nullptr;
+  gscharts::ChartsView* charts_ = nullptr;
+  QDockWidget* vehicle_dock_ = nullptr;
+  QDockWidget* charts_dock_ = nullptr;
   LinkPanel* link_panel_ = nullptr;
   EventLog* event_log_ = nullptr;
   QDockWidget* link_dock_ = nullptr;

@@ -17,6 +17,13 @@ OptionsOutcome parse_groundstation_options(int argc, const char* const* argv,
   app.set_version_flag("--version", "vireo-groundstation " + version);
   app.add_option("--agent", o.agent, "the agent's UDP address, HOST:PORT (vireo-agent --listen)");
   app.add_option("--key", o.key_file, "pre-shared key file (64 hex characters, mode 0600)");
+  auto* shot = app.add_option("--screenshot", o.screenshot_file,
+                              "save the window as this PNG after --screenshot-after seconds, "
+                              "then quit (for docs; run under xvfb-run without a display)");
+  app.add_option("--screenshot-after", o.screenshot_after_s, "seconds before --screenshot")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->needs(shot)
+      ->capture_default_str();
 
   OptionsOutcome out;
   try {

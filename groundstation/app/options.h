@@ -1,5 +1,6 @@
 /// @file
-/// The ground station's command line: vireo-groundstation [--agent HOST:PORT] [--key FILE].
+/// The ground station's command line: vireo-groundstation [--agent HOST:PORT] [--key FILE]
+/// [--screenshot FILE.png [--screenshot-after SECONDS]].
 #pragma once
 
 #include <optional>
@@ -10,6 +11,9 @@ namespace vireo::gsapp {
 struct GroundStationOptions {
   std::string agent;     ///< "" = not given
   std::string key_file;  ///< "" = not given
+  /// Save the window to this PNG after `screenshot_after_s` seconds, then quit ("" = no).
+  std::string screenshot_file;
+  double screenshot_after_s = 5;
 };
 
 /// What parsing decided: run with options, or exit now with a code and text (help, version, or a

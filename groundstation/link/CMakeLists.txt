@@ -1,3 +1,3 @@
 vireo_library(gslink
-  SOURCES command_text.cpp link_target.cpp link_worker.cpp metatypes.cpp
-  DEPS vireo::link Qt6::Core)
+  SOURCES command_text.cpp link_target.cpp link_worker.cpp metatypes.cpp thumbnail_frame.cpp
+  DEPS vireo::link Qt6::Gui)

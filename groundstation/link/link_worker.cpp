@@ -22,6 +22,8 @@ namespace vireo::gslink {
 namespace {
 /// An agent not heard this long after connecting gets one hint in the event log.
 constexpr std::int64_t kSilentHintMs = 3000;
+/// Dropped thumbnails are logged at most this often.
+constexpr std::int64_t kDropLinePeriodMs = 2000;
 }  // namespace
 
 struct LinkWorker::Io {
@@ -138,6 +140,21 @@ void LinkWorker::resetStats() {
   });
 }
 
+void LinkWorker::report_dropped_thumbnail(std::uint32_t transfer_id, const QString& reason) {
+  ++thumbnails_dropped_;
+  // One line at first, then at most one per kDropLinePeriodMs: a corrupt stream must not flood
+  // the log at the thumbnail rate.
+  const std::int64_t now_ns = link::steady_now_ns();
+  if (thumbnails_dropped_ == 1 || now_ns - last_drop_line_ns_ >= kDropLinePeriodMs * 1'000'000) {
+    last_drop_line_ns_ = now_ns;
+    emit eventLine(QStringLiteral("thumbnail transfer %1 dropped: %2 (%3 dropped so far)")
+                       .arg(transfer_id)
+                       .arg(reason)
+                       .arg(thumbnails_dropped_));
+  }
+  emit thumbnailDropped(reason);
+}
+
 void LinkWorker::start_session(const LinkTarget& target, std::uint64_t generation) {
   link::LinkConfig config;
   config.role = protocol::Role::ground_station;
@@ -174,7 +191,29 @@ void LinkWorker::start_session(const LinkTarget& target, std::uint64_t generatio
     if (in.from != raw->agent) return;
     if (const auto* health = std::get_if<protocol::AgentHealth>(&in.message)) {
       to_gui(generation, [this, h = *health] { emit healthReceived(h); });
+    } else if (const auto* state = std::get_if<protocol::VehicleState>(&in.message)) {
+      to_gui(generation, [this, v = *state] { emit vehicleStateReceived(v); });
     }
+  };
+  s->link->on_transfer = [this, generation, raw](const link::Endpoint& from,
+                                                 protocol::Transfer transfer) {
+    if (from != raw->agent || transfer.content != protocol::ContentKind::thumbnail_jpeg) return;
+    const std::int64_t arrived_ns = link::steady_now_ns();  // before decoding: age counts it
+    // Decoded here, off the GUI thread; a bad one is counted and reported, never shown.
+    auto decoded = decode_thumbnail_frame(transfer.data);
+    if (!decoded) {
+      const QString reason = decoded.error();
+      const std::uint32_t id = transfer.transfer_id;
+      to_gui(generation, [this, reason, id] { report_dropped_thumbnail(id, reason); });
+      return;
+    }
+    ThumbnailFrame frame = std::move(decoded.value());
+    frame.arrived_ns = arrived_ns;
+    frame.transfer_id = transfer.transfer_id;
+    for (const link::PeerStatus& p : raw->link->peers()) {
+      if (p.endpoint == raw->agent) frame.rtt_ms = p.stats.counters.rtt_ms;
+    }
+    to_gui(generation, [this, frame = std::move(frame)] { emit thumbnailReceived(frame); });
   };
   s->link->on_command_outcome = [this, generation, raw](const protocol::CommandOutcome& o) {
     CommandReport report;

@@ -22,6 +22,7 @@
 #include "link/command_report.h"
 #include "link/link_snapshot.h"
 #include "link/link_target.h"
+#include "link/thumbnail_frame.h"
 #include "protocol/schema.h"
 
 namespace vireo::gslink {
@@ -59,12 +60,22 @@ class LinkWorker : public QObject {
   bool isLinkRunning() const { return running_; }
   /// The agent of the running link, as given ("" when none).
   QString agentText() const { return agent_text_; }
+  /// Thumbnail transfers that could not be decoded (malformed header, bad JPEG) since this
+  /// worker was created; each is also reported through thumbnailDropped.
+  std::uint64_t thumbnailsDropped() const { return thumbnails_dropped_; }
 
  signals:
   /// ~5 Hz while a link runs.
   void snapshotReady(const vireo::gslink::LinkSnapshot& snapshot);
   /// Every AgentHealth message from the agent.
   void healthReceived(const vireo::protocol::AgentHealth& health);
+  /// Every VehicleState from the agent (20 Hz by default).
+  void vehicleStateReceived(const vireo::protocol::VehicleState& state);
+  /// Every thumbnail_jpeg transfer that decoded (header and JPEG, both on the io thread).
+  void thumbnailReceived(const vireo::gslink::ThumbnailFrame& frame);
+  /// A thumbnail transfer that did not decode, with the reason ("thumbnail: jpeg_bytes 5000 but
+  /// 4000 follow", "thumbnail: the JPEG does not decode"). The picture shown stays as it was.
+  void thumbnailDropped(const QString& reason);
   /// Link events ("agent 127.0.0.1:47800 connected (session 42)", "... restarted (new session)
   /// ...") and the worker's own ("connecting to 127.0.0.1:47800 ...").
   void eventLine(const QString& line);
@@ -78,6 +89,7 @@ class LinkWorker : public QObject {
   /// Runs `f` on the GUI thread unless the link of `generation` has been replaced by then.
   template <class F>
   void to_gui(std::uint64_t generation, F f);
+  void report_dropped_thumbnail(std::uint32_t transfer_id, const QString& reason);
   // io thread only:
   void start_session(const LinkTarget& target, std::uint64_t generation);
   void stop_session();
@@ -89,6 +101,8 @@ class LinkWorker : public QObject {
   std::uint64_t generation_ = 0;
   bool running_ = false;
   QString agent_text_;
+  std::uint64_t thumbnails_dropped_ = 0;
+  std::int64_t last_drop_line_ns_ = 0;
 };
 
 }  // namespace vireo::gslink

@@ -6,6 +6,9 @@ void register_link_metatypes() {
   qRegisterMetaType<vireo::gslink::LinkSnapshot>("vireo::gslink::LinkSnapshot");
   qRegisterMetaType<vireo::gslink::CommandReport>("vireo::gslink::CommandReport");
   qRegisterMetaType<vireo::protocol::AgentHealth>("vireo::protocol::AgentHealth");
+  qRegisterMetaType<vireo::protocol::VehicleState>("vireo::protocol::VehicleState");
+  qRegisterMetaType<vireo::protocol::SetThumbnails>("vireo::protocol::SetThumbnails");
+  qRegisterMetaType<vireo::gslink::ThumbnailFrame>("vireo::gslink::ThumbnailFrame");
 }
 
 }  // namespace vireo::gslink

@@ -6,11 +6,15 @@
 
 #include "link/command_report.h"
 #include "link/link_snapshot.h"
+#include "link/thumbnail_frame.h"
 #include "protocol/schema.h"
 
 Q_DECLARE_METATYPE(vireo::gslink::LinkSnapshot)
 Q_DECLARE_METATYPE(vireo::gslink::CommandReport)
 Q_DECLARE_METATYPE(vireo::protocol::AgentHealth)
+Q_DECLARE_METATYPE(vireo::protocol::VehicleState)
+Q_DECLARE_METATYPE(vireo::protocol::SetThumbnails)
+Q_DECLARE_METATYPE(vireo::gslink::ThumbnailFrame)
 
 namespace vireo::gslink {
 

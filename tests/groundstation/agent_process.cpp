@@ -5,9 +5,9 @@
 
 namespace vireo::gstest {
 
-AgentProcess::AgentProcess(const QString& key_file) {
+AgentProcess::AgentProcess(const QString& key_file, const QStringList& extra_args) {
   process_.setProgram(QStringLiteral(VIREO_AGENT_PATH));
-  process_.setArguments({"--key", key_file, "--listen", "127.0.0.1:0"});
+  process_.setArguments(QStringList{"--key", key_file, "--listen", "127.0.0.1:0"} + extra_args);
   process_.start();
   if (!process_.waitForStarted(5000)) {
     output_ = "cannot start " + process_.program() + ": " + process_.errorString();

@@ -4,6 +4,7 @@
 
 #include <QProcess>
 #include <QString>
+#include <QStringList>
 
 #include <cstdint>
 
@@ -11,9 +12,9 @@ namespace vireo::gstest {
 
 class AgentProcess {
  public:
-  /// Starts `VIREO_AGENT_PATH --key KEY --listen 127.0.0.1:0` and waits (up to 10 s) for its
-  /// "listening on 127.0.0.1:PORT" line. port() is 0 if it did not come up; see output().
-  explicit AgentProcess(const QString& key_file);
+  /// Starts `VIREO_AGENT_PATH --key KEY --listen 127.0.0.1:0 EXTRA...` and waits (up to 10 s)
+  /// for its "listening on 127.0.0.1:PORT" line. port() is 0 if it did not come up; see output().
+  explicit AgentProcess(const QString& key_file, const QStringList& extra_args = {});
   /// SIGTERM, then SIGKILL after 5 s.
   ~AgentProcess();
   AgentProcess(const AgentProcess&) = delete;

@@ -31,6 +31,9 @@ TEST(MainWindow, SavesGeometryAndDockLayoutOnCloseAndRestoresThem) {
     EXPECT_EQ(w.size(), QSize(900, 600)) << "a minimum size larger than a small screen";
     ASSERT_NE(dock(w, "eventLogDock"), nullptr);
     dock(w, "eventLogDock")->hide();
+    ASSERT_NE(dock(w, "chartsDock"), nullptr);
+    EXPECT_TRUE(dock(w, "chartsDock")->isVisible());
+    dock(w, "chartsDock")->hide();
     w.close();
   }
   ASSERT_TRUE(QFile::exists(files.settingsFile()));
@@ -42,7 +45,9 @@ TEST(MainWindow, SavesGeometryAndDockLayoutOnCloseAndRestoresThem) {
   w.show();
   EXPECT_EQ(w.size(), QSize(900, 600));
   EXPECT_FALSE(dock(w, "eventLogDock")->isVisible());
+  EXPECT_FALSE(dock(w, "chartsDock")->isVisible());
   EXPECT_TRUE(dock(w, "linkDock")->isVisible());
+  ASSERT_NE(dock(w, "vehicleDock"), nullptr);
 }
 
 TEST(MainWindow, RemembersTheConnectionThatWasMade) {

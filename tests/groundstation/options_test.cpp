@@ -65,5 +65,22 @@ TEST(GroundStationOptions, BadValuesExitNonZeroWithOneLine) {
   EXPECT_NE(key.text.find("key file /nonexistent/vireo.key"), std::string::npos) << key.text;
 }
 
+TEST(GroundStationOptions, ScreenshotTakesAFileAndADelay) {
+  const auto o = parse({"--screenshot", "/tmp/gs.png", "--screenshot-after", "2.5"});
+  ASSERT_TRUE(o.options) << o.text;
+  EXPECT_EQ(o.options->screenshot_file, "/tmp/gs.png");
+  EXPECT_DOUBLE_EQ(o.options->screenshot_after_s, 2.5);
+  EXPECT_DOUBLE_EQ(parse({"--screenshot", "a.png"}).options->screenshot_after_s, 5.0);
+  EXPECT_TRUE(parse({}).options->screenshot_file.empty());
+  // A delay without a file, or a negative one, is a mistake.
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"--screenshot-after", "2"}, {"--screenshot", "a.png", "--screenshot-after", "-1"}}) {
+    const auto bad = parse(args);
+    EXPECT_FALSE(bad.options) << args[0];
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_TRUE(one_line(bad.text)) << bad.text;
+  }
+}
+
 }  // namespace
 }  // namespace vireo::gstest

@@ -1,0 +1,50 @@
+/// @file
+/// Checkerboard targets: the `COLSxROWS` spec (inner corners, as OpenCV counts them), their
+/// object points and finding them in an image (cv::findChessboardCornersSB, OpenCV 4's
+/// sector-based detector, then cornerSubPix).
+///
+/// Board frame: origin at the first inner corner the detector reports, x along a row of corners,
+/// y from row to row, z = x cross y; points (i s, j s, 0) in the detector's order (row by row).
+/// Which corner comes first is the detector's choice (a board with an odd number of squares both
+/// ways looks the same turned by 180 degrees): single-camera calibration does not care, stereo
+/// pairs are matched in calibrate_stereo.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include "protocol/result.h"
+
+namespace vireo::calibrate {
+
+struct Board {
+  int cols = 0;         ///< inner corners along a row
+  int rows = 0;         ///< inner corners along a column
+  double square_m = 0;  ///< side of a square, metres
+
+  int corners() const { return cols * rows; }
+};
+
+/// "COLSxROWS" (e.g. "9x6", inner corners, each >= 2) and the square side (> 0 m); the error
+/// says what was wrong: "--board '9-6': expected COLSxROWS (inner corners), e.g. 9x6".
+protocol::Result<Board, std::string> parse_board(const std::string& spec, double square_m);
+
+/// The corners in the board frame, metres, in findChessboardCorners' order.
+std::vector<cv::Point3d> object_points(const Board& board);
+
+/// An image's board corners (pixels, (0, 0) = centre of the top-left pixel) refined to
+/// sub-pixel, or the reason they are not there ("board 9x6 not found").
+/// `image`: CV_8UC1 or CV_8UC3 (BGR).
+protocol::Result<std::vector<cv::Point2d>, std::string> find_board(const cv::Mat& image,
+                                                                   const Board& board);
+
+/// An image (named by its file) with the board found in it.
+struct View {
+  std::string name;
+  std::vector<cv::Point2d> corners;
+};
+
+}  // namespace vireo::calibrate

@@ -1,0 +1,95 @@
+#include "calibrate/sensor.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "io/dataset.h"
+
+namespace vireo::calibrate {
+
+io::CameraInfo omni_camera_info(const camera::OmniCamera& c, const SensorExtras& extras) {
+  io::CameraInfo info;
+  info.name = "cam_omni";
+  info.model = io::CameraInfo::Model::omni;
+  info.width = c.width;
+  info.height = c.height;
+  info.rate_hz = extras.rate_hz;
+  info.body_T_sensor = extras.body_T_sensor;
+  info.intrinsics = {c.xi, c.fu, c.fv, c.cu, c.cv};
+  info.distortion_coefficients = {c.k1, c.k2, c.p1, c.p2};
+  info.comment = extras.comment;
+  return info;
+}
+
+io::CameraInfo pinhole_camera_info(const camera::PinholeCamera& c, const SensorExtras& extras) {
+  io::CameraInfo info;
+  info.name = "cam";
+  info.model = io::CameraInfo::Model::pinhole;
+  info.width = c.width;
+  info.height = c.height;
+  info.rate_hz = extras.rate_hz;
+  info.body_T_sensor = extras.body_T_sensor;
+  info.intrinsics = {c.fu, c.fv, c.cu, c.cv};
+  info.distortion_coefficients = {c.k1, c.k2, c.p1, c.p2};
+  info.comment = extras.comment;
+  return info;
+}
+
+std::string sensor_yaml_text(const io::CameraInfo& camera) {
+  const std::string text = io::sensor_yaml(camera);
+  if (camera.rate_hz > 0) return text;
+  std::istringstream in(text);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("rate_hz:", 0) == 0) continue;
+    out += line + "\n";
+  }
+  return out;
+}
+
+protocol::Result<geometry::Pose, std::string> parse_pose(const std::string& text,
+                                                         const std::string& option) {
+  std::vector<double> v;
+  std::size_t a = 0;
+  for (;;) {
+    const std::size_t b = text.find(',', a);
+    std::string_view cell(text);
+    cell = cell.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    while (!cell.empty() && cell.front() == ' ') cell.remove_prefix(1);
+    while (!cell.empty() && cell.back() == ' ') cell.remove_suffix(1);
+    double x = 0;
+    const auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
+    if (cell.empty() || ec != std::errc{} || p != cell.data() + cell.size() || !std::isfinite(x)) {
+      return option + " '" + text + "': expected 16 numbers (4x4 row-major) or 3 (x,y,z metres)";
+    }
+    v.push_back(x);
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  geometry::Pose T = geometry::Pose::Identity();
+  if (v.size() == 3) {
+    T.translation() = geometry::Vec3(v[0], v[1], v[2]);
+    return T;
+  }
+  if (v.size() != 16) {
+    return option + ": expected 16 numbers (4x4 row-major) or 3 (x,y,z metres), got " +
+           std::to_string(v.size());
+  }
+  Eigen::Matrix4d M;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) M(r, c) = v[4 * r + c];
+  }
+  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+      R.determinant() < 0 || M.row(3).cwiseAbs().head<3>().maxCoeff() > 1e-9 ||
+      std::abs(M(3, 3) - 1) > 1e-9) {
+    return option +
+           ": not a rigid transform (rotation orthonormal with determinant +1, last row "
+           "0, 0, 0, 1)";
+  }
+  T.matrix() = M;
+  return T;
+}
+
+}  // namespace vireo::calibrate

@@ -1,0 +1,75 @@
+/// @file
+/// One chart of one quantity against source time: a line per source ("onboard", "truth", later
+/// "vision", "stereo", ...), created on the first point of that source and styled by
+/// series_style(). Points are buffered in RollingSeries and given to Qt Charts by flush().
+/// GUI thread only.
+#pragma once
+
+#include <QColor>
+#include <QString>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "charts/rolling_series.h"
+
+class QChart;
+class QChartView;
+class QLineSeries;
+class QValueAxis;
+class QWidget;
+
+namespace vireo::gscharts {
+
+struct SeriesStyle {
+  QColor colour;
+  Qt::PenStyle pen = Qt::SolidLine;
+  double width_px = 1.5;
+};
+/// onboard: solid blue; truth: dashed black; any other source: solid, a colour of its own
+/// (the same colour for the same source in every chart).
+SeriesStyle series_style(const QString& source);
+
+class TimeChart {
+ public:
+  /// `angle`: values are degrees and unwrapped (no jumps across +-180); `min_span` is the
+  /// smallest y range shown, so a steady value is not zoomed into its noise.
+  TimeChart(const QString& title, bool angle, double min_span, QWidget* parent);
+  ~TimeChart();
+  TimeChart(const TimeChart&) = delete;
+  TimeChart& operator=(const TimeChart&) = delete;
+
+  QChartView* view() const { return view_; }
+  void addPoint(const QString& source, double t_s, double value);
+  /// Trims every line to [t_end_s - window_s, t_end_s], hands changed lines to Qt Charts with
+  /// one QXYSeries::replace() each, and sets the axes.
+  void flush(double t_end_s, double window_s);
+  void clear();
+
+  /// nullptr for a source that has not given a point.
+  const RollingSeries* series(const QString& source) const;
+  QLineSeries* lineSeries(const QString& source) const;
+  std::vector<QString> sources() const;
+  QValueAxis* axisX() const { return axis_x_; }
+  QValueAxis* axisY() const { return axis_y_; }
+
+ private:
+  struct Line {
+    RollingSeries points;
+    QLineSeries* series = nullptr;
+  };
+  Line& line(const QString& source);
+  void recentreAngles();
+
+  bool angle_;
+  double min_span_;
+  QChart* chart_ = nullptr;
+  QChartView* view_ = nullptr;
+  QValueAxis* axis_x_ = nullptr;
+  QValueAxis* axis_y_ = nullptr;
+  std::map<QString, std::unique_ptr<Line>> lines_;
+  std::vector<QString> order_;  ///< sources in the order they appeared (legend order)
+};
+
+}  // namespace vireo::gscharts
