@@ -193,6 +193,12 @@ void LinkWorker::start_session(const LinkTarget& target, std::uint64_t generatio
       to_gui(generation, [this, h = *health] { emit healthReceived(h); });
     } else if (const auto* state = std::get_if<protocol::VehicleState>(&in.message)) {
       to_gui(generation, [this, v = *state] { emit vehicleStateReceived(v); });
+    } else if (const auto* att = std::get_if<protocol::AttitudeEstimate>(&in.message)) {
+      to_gui(generation, [this, a = *att] { emit attitudeEstimateReceived(a); });
+    } else if (const auto* st = std::get_if<protocol::StereoEstimate>(&in.message)) {
+      to_gui(generation, [this, e = *st] { emit stereoEstimateReceived(e); });
+    } else if (const auto* tr = std::get_if<protocol::TrackingState>(&in.message)) {
+      to_gui(generation, [this, t = *tr] { emit trackingStateReceived(t); });
     }
   };
   s->link->on_transfer = [this, generation, raw](const link::Endpoint& from,

@@ -71,6 +71,13 @@ class LinkWorker : public QObject {
   void healthReceived(const vireo::protocol::AgentHealth& health);
   /// Every VehicleState from the agent (20 Hz by default).
   void vehicleStateReceived(const vireo::protocol::VehicleState& state);
+  /// Every AttitudeEstimate (omni camera rate): roll/pitch from the skyline, yaw from the compass,
+  /// the skyline ellipse and a sample of its points for the overlay.
+  void attitudeEstimateReceived(const vireo::protocol::AttitudeEstimate& estimate);
+  /// Every StereoEstimate (stereo rate): height above the ground plane, x, y, yaw.
+  void stereoEstimateReceived(const vireo::protocol::StereoEstimate& estimate);
+  /// Every TrackingState (tracking camera rate): tracker state, box, controller inputs/outputs.
+  void trackingStateReceived(const vireo::protocol::TrackingState& state);
   /// Every thumbnail_jpeg transfer that decoded (header and JPEG, both on the io thread).
   void thumbnailReceived(const vireo::gslink::ThumbnailFrame& frame);
   /// A thumbnail transfer that did not decode, with the reason ("thumbnail: jpeg_bytes 5000 but

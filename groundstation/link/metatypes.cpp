@@ -9,6 +9,9 @@ void register_link_metatypes() {
   qRegisterMetaType<vireo::protocol::VehicleState>("vireo::protocol::VehicleState");
   qRegisterMetaType<vireo::protocol::SetThumbnails>("vireo::protocol::SetThumbnails");
   qRegisterMetaType<vireo::gslink::ThumbnailFrame>("vireo::gslink::ThumbnailFrame");
+  qRegisterMetaType<vireo::protocol::AttitudeEstimate>("vireo::protocol::AttitudeEstimate");
+  qRegisterMetaType<vireo::protocol::StereoEstimate>("vireo::protocol::StereoEstimate");
+  qRegisterMetaType<vireo::protocol::TrackingState>("vireo::protocol::TrackingState");
 }
 
 }  // namespace vireo::gslink

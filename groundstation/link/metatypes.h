@@ -15,6 +15,9 @@ Q_DECLARE_METATYPE(vireo::protocol::AgentHealth)
 Q_DECLARE_METATYPE(vireo::protocol::VehicleState)
 Q_DECLARE_METATYPE(vireo::protocol::SetThumbnails)
 Q_DECLARE_METATYPE(vireo::gslink::ThumbnailFrame)
+Q_DECLARE_METATYPE(vireo::protocol::AttitudeEstimate)
+Q_DECLARE_METATYPE(vireo::protocol::StereoEstimate)
+Q_DECLARE_METATYPE(vireo::protocol::TrackingState)
 
 namespace vireo::gslink {
 
