@@ -3,3 +3,12 @@ add_executable(vireo-bench-tracking tracking_bench.cpp)
 target_include_directories(vireo-bench-tracking PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(vireo-bench-tracking PRIVATE vireo_options vireo::tracking opencv_imgproc
                                                    benchmark::benchmark_main)
+# The real aerial photo for track_frame_aerial (opencv-doc; VIREO_AERIAL_DATA_DIR is set in
+# tests/tracking/CMakeLists.txt, defaulted here when that folder is not configured first).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+if(NOT DEFINED VIREO_AERIAL_DATA_DIR)
+  set(VIREO_AERIAL_DATA_DIR "/usr/share/doc/opencv-doc/examples/data")
+endif()
+target_link_libraries(vireo-bench-tracking PRIVATE opencv_imgcodecs)
+target_compile_definitions(vireo-bench-tracking PRIVATE
+  VIREO_AERIAL_DATA_DIR="${VIREO_AERIAL_DATA_DIR}")

@@ -6,11 +6,13 @@
 #include "tracking/tracker.h"
 
 #include <benchmark/benchmark.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/video/tracking.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <string>
 #include <vector>
 
 namespace vireo::tracking {
@@ -97,6 +99,67 @@ void track_frame(benchmark::State& st, bool whole_frame) {
 }
 BENCHMARK_CAPTURE(track_frame, target_over_background, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(track_frame, whole_frame_100_features, true)->Unit(benchmark::kMillisecond);
+
+/// Real aerial imagery (opencv-doc's aero1.jpg): 640x480 frames cut from the photo at 1.25x by a
+/// view circling 40 x 30 px (sub-pixel positions, warpPerspective), noise 2 and JPEG 70; a 120x100
+/// box on the industrial site (~100 features, nearly all inliers: the whole view moves).
+void track_frame_aerial(benchmark::State& st) {
+  std::string path = VIREO_AERIAL_DATA_DIR;
+  path += "/aero1.jpg";
+  const cv::Mat photo = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (photo.empty()) {
+    st.SkipWithError("aero1.jpg missing (opencv-doc; ./vireo setup installs it)");
+    return;
+  }
+  constexpr int kFrames = Sequence::kFrames;
+  std::vector<cv::Mat> frames;
+  std::vector<cv::Point2d> centres;
+  const cv::Point2d spot(300, 255), look(330, 240);
+  for (int i = 0; i < kFrames; ++i) {
+    const double a = 2 * M_PI * i / kFrames;
+    const cv::Point2d t(40 * std::cos(a) + 0.3, 30 * std::sin(a) + 0.7);
+    const cv::Matx33d H(1.25, 0, 319.5 + t.x - 1.25 * look.x, 0, 1.25, 239.5 + t.y - 1.25 * look.y,
+                        0, 0, 1);
+    cv::Mat f;
+    cv::warpPerspective(photo, f, cv::Mat(H), cv::Size(640, 480), cv::INTER_LINEAR,
+                        cv::BORDER_REPLICATE);
+    testing::add_noise(f, 2.0, 10 + i);
+    std::vector<unsigned char> bytes;
+    cv::imencode(".jpg", f, bytes, {cv::IMWRITE_JPEG_QUALITY, 70});
+    frames.push_back(cv::imdecode(bytes, cv::IMREAD_GRAYSCALE));
+    const cv::Vec3d c = H * cv::Vec3d(spot.x, spot.y, 1);
+    centres.emplace_back(c[0], c[1]);
+  }
+  FrameRing ring(2);
+  ring.push(frames[0], 0, 0);
+  Tracker tracker;
+  const Selection sel = tracker.select(ring, testing::box_at(centres[0], 120, 100), 0);
+  if (!sel.accepted) {
+    st.SkipWithError(sel.reason.c_str());
+    return;
+  }
+  std::uint64_t id = 1;
+  double features = 0, worst_px = 0;
+  FrameTimer timer;
+  for (auto _ : st) {
+    const int k = static_cast<int>(id % kFrames);
+    timer.start();
+    const TrackResult r = tracker.track(frames[k], static_cast<std::int64_t>(id) * kFrameNs, id);
+    timer.stop();
+    if (r.state != TrackState::tracking) {
+      st.SkipWithError(r.reason.c_str());
+      return;
+    }
+    features += r.features;
+    worst_px =
+        std::max(worst_px, std::hypot(r.centre_px.x - centres[k].x, r.centre_px.y - centres[k].y));
+    ++id;
+  }
+  st.counters["features"] = features / std::max<double>(1, st.iterations());
+  st.counters["worst_err_px"] = worst_px;
+  timer.report(st);
+}
+BENCHMARK(track_frame_aerial)->Unit(benchmark::kMillisecond);
 
 /// The plain way: whole-frame pyramids built inside calcOpticalFlowPyrLK, 3 levels, 21x21,
 /// forward and backward, on the same features.
