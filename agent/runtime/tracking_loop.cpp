@@ -97,6 +97,10 @@ void TrackingLoop::on_frame(const io::Frame& frame) {
     {
       std::lock_guard lock(mutex_);
       ring_.push(frame.image, frame.stamp_ns, frame.sequence);
+      // A scripted selection on this frame starts the servoing from where the platform is now,
+      // not from the previous frame's commands (none before the first frame).
+      last_pantilt_cmd_[0] = pan;
+      last_pantilt_cmd_[1] = tilt;
     }
     if (scripted) {
       const ScriptedSelect& s = *config_.select;

@@ -365,6 +365,28 @@ TEST(VireoAgentTracking, ScriptedSelectionAtMaxSpeedGivesTheSameCsvTwice) {
   EXPECT_GE(tracking, rows * 8 / 10);
 }
 
+// @0 selects on the first frame: the servoing must start from the platform's commands then
+// (the scenario's tilt), not from mid-range, or the mark leaves the picture at once.
+TEST(VireoAgentTracking, ScriptedSelectionOnTheFirstFrameKeepsTheTarget) {
+  TempDir dir;
+  const auto out = dir.path() / "at0";
+  auto r = run_agent(
+      {"--no-link", "--source", "sim", "--scenario", "manual", "--speed", "max", "--duration", "3",
+       "--estimates", out.string(), "--select", "cam_track:301,220,36,36@0"},
+      60s);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(read_text(out / "tracking.csv"));
+  std::string line;
+  std::getline(lines, line);
+  int rows = 0, tracking = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    tracking += line.find(",tracking,") != std::string::npos;
+  }
+  EXPECT_GE(rows, 80);
+  EXPECT_EQ(tracking, rows) << "lost the mark after a selection on the first frame";
+}
+
 TEST(VireoAgentTracking, SelectOnACameraTheSourceLacksStopsIt) {
   auto r = run_agent({"--no-link", "--source", "sim", "--select", "cam_x:1,2,30,40@0"}, 30s);
   ASSERT_TRUE(r.exit_code.has_value());
