@@ -1,12 +1,16 @@
 # The Qt6 ground station: link/ (the io thread and the Link, handed to Qt through queued signals),
 # live/ (the thumbnail view and its controls), charts/ (attitude and altitude against time),
-# app/ (the window, its docks and dialogs) and a thin main.
+# attitude/, stereo/, tracking/ (the estimators' panels and overlays), app/ (the window, its docks
+# and dialogs) and a thin main.
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Charts)
 set(CMAKE_AUTOMOC ON)
 
 add_subdirectory(link)
 add_subdirectory(live)
 add_subdirectory(charts)
+add_subdirectory(attitude)
+add_subdirectory(stereo)
+add_subdirectory(tracking)
 add_subdirectory(app)
 
 vireo_executable(vireo-groundstation SOURCES main.cpp DEPS vireo::gsapp)

@@ -31,6 +31,11 @@ int main(int argc, char** argv) {
 
   gsapp::MainWindow window;
   window.show();
+  if (!parsed.options->panel.empty())
+    window.showPanel(QString::fromStdString(parsed.options->panel));
+  if (!parsed.options->camera.empty()) {
+    window.watchCamera(QString::fromStdString(parsed.options->camera));
+  }
   const QString agent = QString::fromStdString(parsed.options->agent);
   const QString key = QString::fromStdString(parsed.options->key_file);
   QTimer::singleShot(0, &window, [&window, agent, key] { window.startup(agent, key); });

@@ -18,6 +18,7 @@
 #include "app/link_panel.h"
 #include "app/settings.h"
 #include "app/vehicle_view.h"
+#include "attitude/attitude_panel.h"
 #include "charts/charts_view.h"
 #include "link/command_text.h"
 #include "link/link_worker.h"
@@ -25,6 +26,8 @@
 #include "live/thumbnail_controls.h"
 #include "live/thumbnail_view.h"
 #include "protocol/codec.h"
+#include "stereo/stereo_panel.h"
+#include "tracking/tracking_panel.h"
 
 namespace vireo::gsapp {
 
@@ -45,15 +48,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   connect(worker_, &gslink::LinkWorker::eventLine, this, &MainWindow::log);
   connect(worker_, &gslink::LinkWorker::snapshotReady, this, &MainWindow::onSnapshot);
-  connect(worker_, &gslink::LinkWorker::healthReceived, this,
-          [this](const protocol::AgentHealth& h) {
-            last_health_rate_hz_ = h.health_rate_hz;
-            vehicle_view_->showHealth(h);
-            link_panel_->showAgentHealth(h);
-            live_->controls()->showAgentSettings(h.cameras, h.thumbnails);
-          });
+  connect(worker_, &gslink::LinkWorker::healthReceived, this, &MainWindow::onHealth);
   connect(worker_, &gslink::LinkWorker::vehicleStateReceived, charts_,
           &gscharts::ChartsView::addVehicleState);
+  connect(worker_, &gslink::LinkWorker::vehicleStateReceived, attitude_,
+          &gsattitude::AttitudePanel::addVehicleState);
+  connect(worker_, &gslink::LinkWorker::attitudeEstimateReceived, attitude_,
+          &gsattitude::AttitudePanel::addEstimate);
+  connect(worker_, &gslink::LinkWorker::vehicleStateReceived, stereo_,
+          &gsstereo::StereoPanel::addVehicleState);
+  connect(worker_, &gslink::LinkWorker::stereoEstimateReceived, stereo_,
+          &gsstereo::StereoPanel::addEstimate);
+  connect(worker_, &gslink::LinkWorker::trackingStateReceived, tracking_,
+          &gstracking::TrackingPanel::addTrackingState);
+  // Overlays over the live picture: each draws only over its own camera's frames.
+  live_->view()->addOverlay(attitude_->makeSkylineOverlay());
+  tracking_->attachTo(live_->view());
+  tracking_->connectCommands(worker_);
   connect(worker_, &gslink::LinkWorker::thumbnailReceived, live_->view(),
           &gslive::ThumbnailView::showThumbnail);
   connect(live_->controls(), &gslive::ThumbnailControls::requested, this,
@@ -111,6 +122,15 @@ void MainWindow::buildDocks() {
   charts_dock_->setWidget(charts_);
   addDockWidget(Qt::RightDockWidgetArea, charts_dock_);
 
+  // The estimators' panels, tabbed with the charts: one is looked at at a time.
+  attitude_ = new gsattitude::AttitudePanel(this);
+  attitude_dock_ = addRightTab(tr("Attitude"), QStringLiteral("attitudeDock"), attitude_);
+  stereo_ = new gsstereo::StereoPanel(this);
+  stereo_dock_ = addRightTab(tr("Stereo"), QStringLiteral("stereoDock"), stereo_);
+  tracking_ = new gstracking::TrackingPanel(this);
+  tracking_dock_ = addRightTab(tr("Tracking"), QStringLiteral("trackingDock"), tracking_);
+  charts_dock_->raise();
+
   event_log_ = new EventLog(this);
   log_dock_ = new QDockWidget(tr("Event log"), this);
   log_dock_->setObjectName(QStringLiteral("eventLogDock"));
@@ -118,6 +138,21 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
   resizeDocks({log_dock_}, {200}, Qt::Vertical);
   resizeDocks({link_dock_, charts_dock_}, {400, 420}, Qt::Horizontal);
+}
+
+QDockWidget* MainWindow::addRightTab(const QString& title, const QString& name, QWidget* body) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);
+  // Scrolls rather than forcing the window larger than a laptop screen: the panels' charts and
+  // tables together are taller than the dock.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(body);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  dock->setWidget(scroll);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  tabifyDockWidget(charts_dock_, dock);
+  return dock;
 }
 
 void MainWindow::buildMenus() {
@@ -146,6 +181,9 @@ void MainWindow::buildMenus() {
   view->addAction(link_dock_->toggleViewAction());
   view->addAction(vehicle_dock_->toggleViewAction());
   view->addAction(charts_dock_->toggleViewAction());
+  view->addAction(attitude_dock_->toggleViewAction());
+  view->addAction(stereo_dock_->toggleViewAction());
+  view->addAction(tracking_dock_->toggleViewAction());
   view->addAction(log_dock_->toggleViewAction());
   view->addSeparator();
   view->addAction(tr("&Reset layout"), this, [this] { restoreState(default_state_); });
@@ -277,10 +315,53 @@ void MainWindow::requestThumbnails(const protocol::SetThumbnails& s) {
                        description);
 }
 
+void MainWindow::onHealth(const protocol::AgentHealth& h) {
+  last_health_rate_hz_ = h.health_rate_hz;
+  vehicle_view_->showHealth(h);
+  link_panel_->showAgentHealth(h);
+  live_->controls()->showAgentSettings(h.cameras, h.thumbnails);
+  // Asked only once the agent lists the camera: before its source opens it has none and would
+  // reject the request.
+  if (watch_camera_.isEmpty() || watch_camera_asked_) return;
+  const std::string want = watch_camera_.toStdString();
+  if (h.thumbnails.camera == want) {
+    watch_camera_asked_ = true;
+    return;
+  }
+  for (const protocol::CameraDesc& c : h.cameras) {
+    if (c.name != want) continue;
+    watch_camera_asked_ = true;
+    protocol::SetThumbnails s = h.thumbnails;
+    s.camera = want;
+    requestThumbnails(s);
+  }
+}
+
+void MainWindow::watchCamera(const QString& camera) {
+  watch_camera_ = camera;
+  watch_camera_asked_ = false;
+}
+
+bool MainWindow::showPanel(const QString& name) {
+  QDockWidget* dock = name == QLatin1String("charts")     ? charts_dock_
+                      : name == QLatin1String("attitude") ? attitude_dock_
+                      : name == QLatin1String("stereo")   ? stereo_dock_
+                      : name == QLatin1String("tracking") ? tracking_dock_
+                                                          : nullptr;
+  if (!dock) return false;
+  dock->show();
+  dock->raise();
+  return true;
+}
+
 void MainWindow::clearLiveData() {
+  watch_camera_asked_ = false;
   vehicle_view_->clear();
   live_->view()->clear();
   charts_->clear();
+  attitude_->clear();
+  stereo_->clear();
+  tracking_->clear();
 }
 
 void MainWindow::onSnapshot(const gslink::LinkSnapshot& s) {

@@ -1,8 +1,9 @@
 /// @file
 /// The ground station's main window: the live picture with its thumbnail controls in the centre;
-/// the "Link" panel and the "Vehicle" health (tabbed, left), the "Charts" (right) and the "Event
-/// log" (bottom) as docks (layout and geometry saved on close, restored on start); and the Link
-/// menu (connect, disconnect, commands).
+/// the "Link" panel and the "Vehicle" health (tabbed, left); the "Charts", "Attitude" (vision vs
+/// IMU), "Stereo" (height and motion) and "Tracking" (template, pixel error, controllers) tabbed
+/// on the right; the "Event log" (bottom) as docks (layout and geometry saved on close, restored on
+/// start); and the Link menu (connect, disconnect, commands).
 #pragma once
 
 #include <QByteArray>
@@ -26,6 +27,15 @@ class LivePanel;
 }
 namespace vireo::gscharts {
 class ChartsView;
+}
+namespace vireo::gsattitude {
+class AttitudePanel;
+}
+namespace vireo::gsstereo {
+class StereoPanel;
+}
+namespace vireo::gstracking {
+class TrackingPanel;
 }
 
 namespace vireo::gsapp {
@@ -54,6 +64,11 @@ class MainWindow : public QMainWindow {
   void openConnectionDialog(const QString& error = {});
   /// Sends CommandKind::set_health_rate; the request and, later, the agent's ack are logged.
   void requestHealthRate(double rate_hz);
+  /// Raises the right-hand panel `name` (charts, attitude, stereo, tracking); false if unknown.
+  bool showPanel(const QString& name);
+  /// Watches `camera`: sends set_thumbnails for it (the agent's width, quality and rate) as soon
+  /// as an AgentHealth lists it and the agent streams another camera, once per connection.
+  void watchCamera(const QString& camera);
   /// Sends CommandKind::set_thumbnails (what the thumbnail controls ask for); logged the same way.
   void requestThumbnails(const protocol::SetThumbnails& settings);
 
@@ -62,6 +77,9 @@ class MainWindow : public QMainWindow {
   VehicleView* vehicleView() const { return vehicle_view_; }
   gslive::LivePanel* livePanel() const { return live_; }
   gscharts::ChartsView* chartsView() const { return charts_; }
+  gsattitude::AttitudePanel* attitudePanel() const { return attitude_; }
+  gsstereo::StereoPanel* stereoPanel() const { return stereo_; }
+  gstracking::TrackingPanel* trackingPanel() const { return tracking_; }
   gslink::LinkWorker* linkWorker() const { return worker_; }
   /// The last command report received (for tests and the status bar).
   const gslink::CommandReport& lastCommandReport() const { return last_report_; }
@@ -71,6 +89,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  /// A dock on the right, tabbed with the charts.
+  QDockWidget* addRightTab(const QString& title, const QString& name, QWidget* body);
   void clearLiveData();
   void buildMenus();
   void restoreLayout();
@@ -78,6 +98,7 @@ class MainWindow : public QMainWindow {
   void askHealthRate();
   void onSnapshot(const gslink::LinkSnapshot& snapshot);
   void onCommandReport(const gslink::CommandReport& report);
+  void onHealth(const protocol::AgentHealth& health);
   void log(const QString& line);
 
   gslink::LinkWorker* worker_ = nullptr;
@@ -86,6 +107,12 @@ class MainWindow : public QMainWindow {
   gscharts::ChartsView* charts_ = nullptr;
   QDockWidget* vehicle_dock_ = nullptr;
   QDockWidget* charts_dock_ = nullptr;
+  gsattitude::AttitudePanel* attitude_ = nullptr;
+  QDockWidget* attitude_dock_ = nullptr;
+  gsstereo::StereoPanel* stereo_ = nullptr;
+  QDockWidget* stereo_dock_ = nullptr;
+  gstracking::TrackingPanel* tracking_ = nullptr;
+  QDockWidget* tracking_dock_ = nullptr;
   LinkPanel* link_panel_ = nullptr;
   EventLog* event_log_ = nullptr;
   QDockWidget* link_dock_ = nullptr;
@@ -94,6 +121,8 @@ class MainWindow : public QMainWindow {
   ConnectionDialog* dialog_ = nullptr;
   QByteArray default_state_;
   float last_health_rate_hz_ = 10;
+  QString watch_camera_;
+  bool watch_camera_asked_ = false;
   gslink::CommandReport last_report_;
 };
 

@@ -17,6 +17,11 @@ OptionsOutcome parse_groundstation_options(int argc, const char* const* argv,
   app.set_version_flag("--version", "vireo-groundstation " + version);
   app.add_option("--agent", o.agent, "the agent's UDP address, HOST:PORT (vireo-agent --listen)");
   app.add_option("--key", o.key_file, "pre-shared key file (64 hex characters, mode 0600)");
+  app.add_option("--panel", o.panel, "the panel to show at start")
+      ->check(CLI::IsMember({"charts", "attitude", "stereo", "tracking"}));
+  app.add_option("--camera", o.camera,
+                 "the camera to watch (cam_omni, cam_left, cam_right, cam_track); asked for "
+                 "once the agent lists it");
   auto* shot = app.add_option("--screenshot", o.screenshot_file,
                               "save the window as this PNG after --screenshot-after seconds, "
                               "then quit (for docs; run under xvfb-run without a display)");

@@ -1,6 +1,6 @@
 /// @file
 /// The ground station's command line: vireo-groundstation [--agent HOST:PORT] [--key FILE]
-/// [--screenshot FILE.png [--screenshot-after SECONDS]].
+/// [--panel NAME] [--camera NAME] [--screenshot FILE.png [--screenshot-after SECONDS]].
 #pragma once
 
 #include <optional>
@@ -11,6 +11,10 @@ namespace vireo::gsapp {
 struct GroundStationOptions {
   std::string agent;     ///< "" = not given
   std::string key_file;  ///< "" = not given
+  /// The right-hand panel shown at start: charts, attitude, stereo or tracking ("" = as saved).
+  std::string panel;
+  /// The camera to watch: asked for (set_thumbnails) once the agent lists it ("" = as streamed).
+  std::string camera;
   /// Save the window to this PNG after `screenshot_after_s` seconds, then quit ("" = no).
   std::string screenshot_file;
   double screenshot_after_s = 5;

@@ -16,6 +16,10 @@ namespace vireo::gscharts {
 SeriesStyle series_style(const QString& source) {
   if (source == QLatin1String("onboard")) return {QColor(31, 119, 180), Qt::SolidLine, 1.5};
   if (source == QLatin1String("truth")) return {QColor(20, 20, 20), Qt::DashLine, 1.5};
+  // The vision estimates: red, so they stand out from the onboard blue in every panel.
+  if (source == QLatin1String("vision") || source == QLatin1String("stereo")) {
+    return {QColor(214, 39, 40), Qt::SolidLine, 1.5};
+  }
   // Later estimators (vision attitude, stereo height, ...): a stable colour per name.
   static const QColor kPalette[] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(255, 127, 14),
                                     QColor(148, 103, 189), QColor(23, 190, 207)};

@@ -27,8 +27,8 @@ struct SeriesStyle {
   Qt::PenStyle pen = Qt::SolidLine;
   double width_px = 1.5;
 };
-/// onboard: solid blue; truth: dashed black; any other source: solid, a colour of its own
-/// (the same colour for the same source in every chart).
+/// onboard: solid blue; truth: dashed black; vision and stereo (the estimates): solid red; any
+/// other source: solid, a colour of its own (the same colour for the same source in every chart).
 SeriesStyle series_style(const QString& source);
 
 class TimeChart {

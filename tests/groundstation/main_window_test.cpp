@@ -27,8 +27,9 @@ TEST(MainWindow, SavesGeometryAndDockLayoutOnCloseAndRestoresThem) {
   {
     gsapp::MainWindow w;
     w.show();
-    w.resize(900, 600);
-    EXPECT_EQ(w.size(), QSize(900, 600)) << "a minimum size larger than a small screen";
+    w.resize(1000, 700);
+    EXPECT_EQ(w.size(), QSize(1000, 700))
+        << "a minimum size larger than a 1280x800 laptop screen allows";
     ASSERT_NE(dock(w, "eventLogDock"), nullptr);
     dock(w, "eventLogDock")->hide();
     ASSERT_NE(dock(w, "chartsDock"), nullptr);
@@ -43,7 +44,7 @@ TEST(MainWindow, SavesGeometryAndDockLayoutOnCloseAndRestoresThem) {
 
   gsapp::MainWindow w;
   w.show();
-  EXPECT_EQ(w.size(), QSize(900, 600));
+  EXPECT_EQ(w.size(), QSize(1000, 700));
   EXPECT_FALSE(dock(w, "eventLogDock")->isVisible());
   EXPECT_FALSE(dock(w, "chartsDock")->isVisible());
   EXPECT_TRUE(dock(w, "linkDock")->isVisible());
@@ -86,4 +87,21 @@ TEST(MainWindow, RefusesBadTargetsWithTheReason) {
 }
 
 }  // namespace
+TEST(MainWindow, ShowPanelRaisesTheNamedDock) {
+  TestFiles files;
+  ASSERT_TRUE(files.ok());
+  gsapp::MainWindow w;
+  w.show();
+  for (const char* name : {"attitude", "stereo", "tracking", "charts"}) {
+    EXPECT_TRUE(w.showPanel(QString::fromLatin1(name))) << name;
+    const QString object = QString::fromLatin1(name) + QStringLiteral("Dock");
+    QDockWidget* d = w.findChild<QDockWidget*>(object);
+    ASSERT_NE(d, nullptr) << name;
+    EXPECT_TRUE(d->isVisible()) << name;
+    // Tabbed docks: the raised one is the one whose body is visible.
+    EXPECT_TRUE(d->widget()->isVisible()) << name;
+  }
+  EXPECT_FALSE(w.showPanel(QStringLiteral("radar")));
+}
+
 }  // namespace vireo::gstest

@@ -83,4 +83,16 @@ TEST(GroundStationOptions, ScreenshotTakesAFileAndADelay) {
 }
 
 }  // namespace
+TEST(GroundStationOptions, PanelAndCameraAreTakenAndAnUnknownPanelRefused) {
+  const auto o = parse({"--panel", "tracking", "--camera", "cam_track"});
+  ASSERT_TRUE(o.options) << o.text;
+  EXPECT_EQ(o.options->panel, "tracking");
+  EXPECT_EQ(o.options->camera, "cam_track");
+  const auto bad = parse({"--panel", "radar"});
+  EXPECT_FALSE(bad.options);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(one_line(bad.text)) << bad.text;
+  EXPECT_NE(bad.text.find("radar"), std::string::npos) << bad.text;
+}
+
 }  // namespace vireo::gstest
