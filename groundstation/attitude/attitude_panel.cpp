@@ -93,18 +93,12 @@ AttitudePanel::~AttitudePanel() {
 }
 
 void AttitudePanel::acceptStamp(std::int64_t stamp_ns) {
-  if (have_origin_ && static_cast<double>(newest_ns_ - stamp_ns) / 1e9 > kRestartBackS) {
-    clear();  // the source started again: a new compass zero, a new time origin
-  }
-  if (!have_origin_) {
-    have_origin_ = true;
-    origin_ns_ = newest_ns_ = stamp_ns;
-  }
-  newest_ns_ = std::max(newest_ns_, stamp_ns);
+  if (clock_.restartsAt(stamp_ns)) clear();  // a new compass zero, a new time origin
+  clock_.accept(stamp_ns);
 }
 
 double AttitudePanel::chartTime(std::int64_t stamp_ns) const {
-  return static_cast<double>(stamp_ns - origin_ns_) / 1e9;
+  return clock_.seconds(stamp_ns);
 }
 
 void AttitudePanel::addVehicleState(const protocol::VehicleState& s) {
@@ -163,7 +157,7 @@ void AttitudePanel::placePendingYaw() {
       }
     }
     if (!yaw_offset_deg_) {
-      if (chartTime(newest_ns_) - pending_yaw_.front().x() <= kYawOffsetWaitS) return;
+      if (clock_.newestSeconds() - pending_yaw_.front().x() <= kYawOffsetWaitS) return;
       setYawOffset(0, false);  // no onboard yaw to compare with: drawn as the compass gives it
     }
   }
@@ -183,9 +177,9 @@ void AttitudePanel::setYawOffset(double offset_deg, bool from_onboard) {
 }
 
 void AttitudePanel::flush() {
-  if (!have_origin_) return;
+  if (!clock_.started()) return;
   placePendingYaw();
-  const double t_end = chartTime(newest_ns_);
+  const double t_end = clock_.newestSeconds();
   const double t_min = t_end - window_s_;
   for (auto& c : charts_) c->flush(t_end, window_s_);
   while (!marks_.empty() && marks_.front().t_s < t_min) marks_.pop_front();
@@ -243,8 +237,7 @@ void AttitudePanel::clear() {
   yaw_offset_deg_.reset();
   truth_anchor_deg_.reset();
   table_ = {};
-  have_origin_ = false;
-  origin_ns_ = newest_ns_ = 0;
+  clock_.reset();
   estimates_received_ = states_received_ = 0;
   showTable();
 }

@@ -29,6 +29,7 @@
 
 #include "attitude/attitude_table.h"
 #include "attitude/estimate_ring.h"
+#include "charts/chart_clock.h"
 #include "charts/time_chart.h"
 #include "live/frame_overlay.h"
 #include "protocol/schema.h"
@@ -49,8 +50,6 @@ class AttitudePanel : public QWidget {
  public:
   static constexpr int kFlushMs = 250;
   static constexpr double kDefaultWindowS = 60;
-  /// A stamp this far behind the newest means the source restarted: everything starts again.
-  static constexpr double kRestartBackS = 1;
   /// Reference points farther apart than this are a dropout: not interpolated across.
   static constexpr double kMaxGapS = 0.5;
   /// Vision yaw waits this long (source time) for an onboard yaw to be offset by; after that it
@@ -107,9 +106,7 @@ class AttitudePanel : public QWidget {
   QTimer* timer_ = nullptr;
   std::shared_ptr<EstimateRing> ring_ = std::make_shared<EstimateRing>();
   double window_s_ = kDefaultWindowS;
-  bool have_origin_ = false;
-  std::int64_t origin_ns_ = 0;
-  std::int64_t newest_ns_ = 0;
+  gscharts::ChartClock clock_;
   std::uint64_t estimates_received_ = 0;
   std::uint64_t states_received_ = 0;
   std::optional<double> yaw_offset_deg_;

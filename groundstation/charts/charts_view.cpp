@@ -35,20 +35,13 @@ ChartsView::~ChartsView() {
 }
 
 bool ChartsView::acceptStamp(std::int64_t stamp_ns) {
-  if (have_origin_ && static_cast<double>(newest_ns_ - stamp_ns) / 1e9 > kRestartBackS) {
-    clear();  // the source started again (a new agent, a dataset replayed from its start)
-  }
-  if (!have_origin_) {
-    have_origin_ = true;
-    origin_ns_ = stamp_ns;
-    newest_ns_ = stamp_ns;
-  }
-  newest_ns_ = std::max(newest_ns_, stamp_ns);
+  if (clock_.restartsAt(stamp_ns)) clear();  // a new agent, a dataset replayed from its start
+  clock_.accept(stamp_ns);
   return true;
 }
 
 double ChartsView::chartTime(std::int64_t stamp_ns) const {
-  return static_cast<double>(stamp_ns - origin_ns_) / 1e9;
+  return clock_.seconds(stamp_ns);
 }
 
 void ChartsView::addVehicleState(const protocol::VehicleState& s) {
@@ -74,15 +67,14 @@ void ChartsView::addSample(Quantity quantity, const QString& source, std::int64_
 }
 
 void ChartsView::flush() {
-  if (!have_origin_) return;
-  const double t_end = chartTime(newest_ns_);
+  if (!clock_.started()) return;
+  const double t_end = clock_.newestSeconds();
   for (auto& c : charts_) c->flush(t_end, window_s_);
 }
 
 void ChartsView::clear() {
   for (auto& c : charts_) c->clear();
-  have_origin_ = false;
-  origin_ns_ = newest_ns_ = 0;
+  clock_.reset();
   states_ = 0;
 }
 

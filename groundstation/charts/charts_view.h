@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "charts/chart_clock.h"
 #include "charts/time_chart.h"
 #include "protocol/schema.h"
 
@@ -31,8 +32,6 @@ class ChartsView : public QWidget {
  public:
   static constexpr int kFlushMs = 250;
   static constexpr double kDefaultWindowS = 60;
-  /// A stamp this far behind the newest means the source restarted: the charts start again.
-  static constexpr double kRestartBackS = 1;
 
   explicit ChartsView(QWidget* parent = nullptr);
   ~ChartsView() override;
@@ -60,9 +59,7 @@ class ChartsView : public QWidget {
   std::array<std::unique_ptr<TimeChart>, kQuantities> charts_;
   QTimer* timer_ = nullptr;
   double window_s_ = kDefaultWindowS;
-  bool have_origin_ = false;
-  std::int64_t origin_ns_ = 0;
-  std::int64_t newest_ns_ = 0;
+  ChartClock clock_;
   std::uint64_t states_ = 0;
 };
 

@@ -60,19 +60,12 @@ StereoPanel::~StereoPanel() {
 }
 
 void StereoPanel::acceptStamp(std::int64_t stamp_ns) {
-  if (have_origin_ && seconds(newest_ns_ - stamp_ns) > kRestartBackS) {
-    clear();  // the source started again (a new agent, a dataset replayed from its start)
-  }
-  if (!have_origin_) {
-    have_origin_ = true;
-    origin_ns_ = stamp_ns;
-    newest_ns_ = stamp_ns;
-  }
-  newest_ns_ = std::max(newest_ns_, stamp_ns);
+  if (clock_.restartsAt(stamp_ns)) clear();  // a new agent, a dataset replayed from its start
+  clock_.accept(stamp_ns);
 }
 
 double StereoPanel::chartTime(std::int64_t stamp_ns) const {
-  return seconds(stamp_ns - origin_ns_);
+  return clock_.seconds(stamp_ns);
 }
 
 std::optional<std::int64_t> StereoPanel::startStampNs() const {
@@ -181,8 +174,8 @@ void StereoPanel::plotReference(const QString& source, double t_s, const StartFr
 }
 
 void StereoPanel::flush() {
-  if (!have_origin_) return;
-  const double t_end = chartTime(newest_ns_);
+  if (!clock_.started()) return;
+  const double t_end = clock_.newestSeconds();
   for (auto& c : charts_) c->flush(t_end, window_s_);
   updateTable(t_end - window_s_);
   error_table_->setNumbers(table_);
@@ -224,8 +217,7 @@ void StereoPanel::updateTable(double t_min_s) {
 
 void StereoPanel::clear() {
   for (auto& c : charts_) c->clear();
-  have_origin_ = false;
-  origin_ns_ = newest_ns_ = 0;
+  clock_.reset();
   estimates_ = states_ = 0;
   history_.clear();
   pending_.reset();

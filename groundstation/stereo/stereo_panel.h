@@ -26,6 +26,7 @@
 #include <memory>
 #include <optional>
 
+#include "charts/chart_clock.h"
 #include "charts/time_chart.h"
 #include "protocol/schema.h"
 #include "stereo/stereo_reference.h"
@@ -43,8 +44,6 @@ class StereoPanel : public QWidget {
  public:
   static constexpr int kFlushMs = 250;
   static constexpr double kDefaultWindowS = 60;
-  /// A stamp this far behind the newest means the source restarted: the panel starts again.
-  static constexpr double kRestartBackS = 1;
   /// The start state is interpolated between two states at most this far apart; across a longer
   /// dropout the next motion-valid stereo frame becomes the start instead.
   static constexpr double kMaxStartGapS = 0.5;
@@ -106,9 +105,7 @@ class StereoPanel : public QWidget {
   ErrorTable* error_table_ = nullptr;
   QTimer* timer_ = nullptr;
   double window_s_ = kDefaultWindowS;
-  bool have_origin_ = false;
-  std::int64_t origin_ns_ = 0;
-  std::int64_t newest_ns_ = 0;
+  gscharts::ChartClock clock_;
   std::uint64_t estimates_ = 0;
   std::uint64_t states_ = 0;
 

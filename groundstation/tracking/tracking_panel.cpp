@@ -88,18 +88,12 @@ TrackingPanel::~TrackingPanel() {
 }
 
 double TrackingPanel::chartTime(std::int64_t stamp_ns) const {
-  return static_cast<double>(stamp_ns - origin_ns_) / 1e9;
+  return clock_.seconds(stamp_ns);
 }
 
 void TrackingPanel::addTrackingState(const protocol::TrackingState& s) {
-  if (have_origin_ && static_cast<double>(newest_ns_ - s.stamp_ns) / 1e9 > kRestartBackS) {
-    clear();  // the source started again
-  }
-  if (!have_origin_) {
-    have_origin_ = true;
-    origin_ns_ = newest_ns_ = s.stamp_ns;
-  }
-  newest_ns_ = std::max(newest_ns_, s.stamp_ns);
+  if (clock_.restartsAt(s.stamp_ns)) clear();  // the source started again
+  clock_.accept(s.stamp_ns);
   ++received_;
   ring_->push(s);
 
@@ -152,16 +146,15 @@ void TrackingPanel::onHeadingClicked(bool checked) {
 }
 
 void TrackingPanel::flush() {
-  if (!have_origin_) return;
-  const double t_end = chartTime(newest_ns_);
+  if (!clock_.started()) return;
+  const double t_end = clock_.newestSeconds();
   for (auto& c : charts_) c->flush(t_end, window_s_);
 }
 
 void TrackingPanel::clear() {
   for (auto& c : charts_) c->clear();
   ring_->clear();
-  have_origin_ = false;
-  origin_ns_ = newest_ns_ = 0;
+  clock_.reset();
   received_ = 0;
   heading_pending_.reset();
   status_->setText(tr("no tracking state yet"));

@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 
+#include "charts/chart_clock.h"
 #include "charts/time_chart.h"
 #include "protocol/schema.h"
 #include "tracking/template_selector.h"
@@ -54,8 +55,6 @@ class TrackingPanel : public QWidget {
  public:
   static constexpr int kFlushMs = 250;
   static constexpr double kDefaultWindowS = 60;
-  /// A stamp this far behind the newest means the source restarted: the charts start again.
-  static constexpr double kRestartBackS = 1;
   /// After a click the switch shows the requested position until the stream agrees, or this
   /// long (then the stream's value wins: the command was rejected or lost).
   static constexpr int kHeadingPendingMs = 3000;
@@ -115,9 +114,7 @@ class TrackingPanel : public QWidget {
   std::shared_ptr<TrackingStateRing> ring_;
   QPointer<TemplateSelector> selector_;
   double window_s_ = kDefaultWindowS;
-  bool have_origin_ = false;
-  std::int64_t origin_ns_ = 0;
-  std::int64_t newest_ns_ = 0;
+  gscharts::ChartClock clock_;
   std::uint64_t received_ = 0;
 };
 

@@ -8,7 +8,7 @@ vireo_test(groundstation_tests
   SOURCES qt_environment.cpp wait.cpp test_files.cpp in_process_agent.cpp agent_process.cpp
           link_state_test.cpp options_test.cpp link_panel_test.cpp commands_test.cpp
           main_window_test.cpp frame_mapping_test.cpp charts_test.cpp thumbnail_frame_test.cpp
-          live_view_test.cpp real_agent_live_test.cpp error_stats_test.cpp
+          live_view_test.cpp real_agent_live_test.cpp error_stats_test.cpp chart_clock_test.cpp
           attitude_panel_test.cpp stereo_panel_test.cpp tracking_panel_test.cpp
   DEPS vireo::gsapp Qt6::Test
   LABELS groundstation gui)
