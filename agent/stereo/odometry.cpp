@@ -32,6 +32,7 @@ void StereoOdometry::reset() {
   started_ = false;
   first_T_key_ = first_T_prev_ = first_T_cur_ = velocity_ = Eigen::Isometry3d::Identity();
   velocity_dt_s_ = 0;
+  lost_on_key_ = 0;
   yaw_rad_ = 0;
 }
 
@@ -228,6 +229,7 @@ OdometryEstimate StereoOdometry::update(const cv::Mat& left, const cv::Mat& righ
     started_ = true;
     first_T_key_ = first_T_prev_ = first_T_cur_ = velocity_ = Eigen::Isometry3d::Identity();
     velocity_dt_s_ = 0;
+    lost_on_key_ = 0;
     yaw_rad_ = 0;
     key_ = cur_;
     std::swap(prev_, cur_);
@@ -259,10 +261,17 @@ OdometryEstimate StereoOdometry::update(const cv::Mat& left, const cv::Mat& righ
   e.motion_inliers = m.inliers;
   e.motion_rms_m = m.rms_m;
   e.icp_iterations = m.icp_iterations;
-  if (!m.valid || !from_key || m.inliers < config_.keyframe_min_inliers) {
+  // A lost frame keeps the last good keyframe for a few frames: the next frame that matches it
+  // is registered without the extrapolated pose, so a short dropout costs no drift. A longer
+  // one moves the keyframe to the predicted pose (the old one no longer overlaps).
+  lost_on_key_ = m.valid ? 0 : lost_on_key_ + 1;
+  const bool new_key = m.valid ? !from_key || m.inliers < config_.keyframe_min_inliers
+                               : lost_on_key_ > config_.max_lost_frames_on_key;
+  if (new_key) {
     key_ = cur_;
     first_T_key_ = first_T_cur_;
     e.keyframe = true;
+    lost_on_key_ = 0;
   }
   std::swap(prev_, cur_);
   first_T_prev_ = first_T_cur_;

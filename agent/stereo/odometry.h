@@ -36,7 +36,11 @@ struct OdometryConfig {
   int ransac_iterations = 80;
   int min_inliers = 12;           ///< below: the motion of this frame is not valid
   int keyframe_min_inliers = 60;  ///< below: the current frame becomes the keyframe
-  bool plane_depth = true;        ///< ground corners take their depth from the plane
+  /// Frames whose motion is lost keep the last good keyframe for this many frames, so the next
+  /// frame that matches is registered against it and the loss costs no drift; only after that
+  /// does a lost frame (at its predicted pose) become the keyframe.
+  int max_lost_frames_on_key = 5;
+  bool plane_depth = true;  ///< ground corners take their depth from the plane
   bool refine_icp = true;
   IcpConfig icp;
 };
@@ -109,6 +113,7 @@ class StereoOdometry {
   Eigen::Isometry3d first_T_cur_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< prev_T_cur of the last step
   double velocity_dt_s_ = 0;
+  int lost_on_key_ = 0;  ///< consecutive lost frames since the keyframe was last matched
   Eigen::Matrix3d level_R_body0_ = Eigen::Matrix3d::Identity();
   double yaw_rad_ = 0;
 

@@ -16,7 +16,7 @@ sim::Scenario stereo_only(sim::Scenario s) {
 }
 
 SurveyResult run_survey(const sim::Scenario& scenario, double duration_s, std::uint64_t seed,
-                        const OdometryConfig& config) {
+                        const OdometryConfig& config, const std::function<bool(int)>& blank) {
   SurveyResult res;
   sim::SimulatorOptions o;
   o.duration_s = duration_s;
@@ -47,7 +47,11 @@ SurveyResult run_survey(const sim::Scenario& scenario, double duration_s, std::u
       continue;
     }
     if (f->camera_index != ri || !left || left->stamp_ns != f->stamp_ns) continue;
-    const OdometryEstimate e = odo.update(left->image, f->image, f->stamp_ns);
+    const bool dropout = blank && blank(res.frames);
+    const OdometryEstimate e =
+        dropout ? odo.update(cv::Mat::zeros(left->image.size(), left->image.type()),
+                             cv::Mat::zeros(f->image.size(), f->image.type()), f->stamp_ns)
+                : odo.update(left->image, f->image, f->stamp_ns);
     const geometry::Pose world_T_body = left->world_T_camera * body_T_left.inverse();
     const geometry::Vec3 p = world_T_body.translation();
     const double yaw = geometry::euler_from_rotation(world_T_body.linear()).yaw_rad;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,9 +41,11 @@ struct SurveyResult {
 /// The scenario with only cam_left and cam_right rendering.
 sim::Scenario stereo_only(sim::Scenario s);
 
-/// Flies `scenario` for `duration_s` (seed `seed`) and runs StereoOdometry on every pair.
+/// Flies `scenario` for `duration_s` (seed `seed`) and runs StereoOdometry on every pair; the
+/// pairs for which `blank(pair_index)` is true are fed as black images (a dropout).
 SurveyResult run_survey(const sim::Scenario& scenario, double duration_s, std::uint64_t seed,
-                        const OdometryConfig& config = {});
+                        const OdometryConfig& config = {},
+                        const std::function<bool(int)>& blank = {});
 
 /// A one-line summary of the figures against the bars.
 std::string summary(const SurveyResult& r);

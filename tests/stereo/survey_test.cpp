@@ -39,5 +39,25 @@ TEST(StereoSurvey, First15sMeetTheBars) {
   std::cout << summary(r) << "\n";
 }
 
+// Dropouts: 3 black pairs in a row every 2 s (as when the texture runs out). The frames after
+// each one register against the last good keyframe, so the dropouts cost little drift; making
+// each lost frame the keyframe at its extrapolated pose (max_lost_frames_on_key = 0) costs twice
+// as much.
+TEST(StereoSurvey, DropoutsKeepTheLastGoodKeyframe) {
+  const auto dropout = [](int pair) { return pair > 15 && pair % 30 < 3; };
+  const SurveyResult kept = run_survey(survey(), 15, 1, {}, dropout);
+  OdometryConfig at_once;
+  at_once.max_lost_frames_on_key = 0;
+  const SurveyResult moved = run_survey(survey(), 15, 1, at_once, dropout);
+  std::cout << "kept: " << summary(kept) << "\nmoved: " << summary(moved) << "\n";
+  int lost = 0;
+  for (const auto& row : kept.rows) lost += row.valid ? 0 : 1;
+  EXPECT_GE(lost, 21);  // the dropouts happened (7 of 3 pairs) and were flagged
+  EXPECT_LT(kept.end_drift_m, 0.02 * kept.distance_m);
+  EXPECT_LT(kept.yaw_rmse_rad, geometry::rad(1));
+  // Measured: 1.6 % against 3.3 % of the distance flown.
+  EXPECT_LT(kept.end_drift_m, 0.7 * moved.end_drift_m);
+}
+
 }  // namespace
 }  // namespace vireo::stereo::test
