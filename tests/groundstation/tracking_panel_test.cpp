@@ -531,10 +531,17 @@ TEST(RealAgentTracking, SelectOnTheMarkTracksThenReleaseAndHeadingSwitchFollow) 
   const QImage shot = t.view.grab().toImage();
   const QRectF box = t.view.mapping().toWidget(
       QRectF(m->box_x_px, m->box_y_px, m->box_width_px, m->box_height_px));
+  // A row counts when one of the three columns around the edge is green: an antialiased line at
+  // a sub-pixel position is blended over two columns.
   int green = 0;
+  const int edge_x = static_cast<int>(std::lround(box.left()));
   for (int y = static_cast<int>(box.top()) - 1; y <= static_cast<int>(box.bottom()) + 1; ++y) {
-    const QColor c = shot.pixelColor(static_cast<int>(std::lround(box.left())), y);
-    green += c.green() > 150 && c.red() < 120 ? 1 : 0;
+    bool any = false;
+    for (int x = edge_x - 1; x <= edge_x + 1; ++x) {
+      const QColor c = shot.pixelColor(x, y);
+      any = any || (c.green() > 150 && c.red() < 120);
+    }
+    green += any ? 1 : 0;
   }
   EXPECT_GT(green, box.height() / 2) << "green pixels on the box's left edge";
   t.panel.flush();
