@@ -6,21 +6,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stereo/ransac_rng.h"
+
 namespace vireo::stereo {
 
 namespace {
-
-struct Rng {
-  std::uint64_t s;
-  explicit Rng(std::uint64_t seed) : s(seed * 0x9E3779B97F4A7C15ull + 1) {}
-  std::uint64_t next() {
-    s ^= s >> 12;
-    s ^= s << 25;
-    s ^= s >> 27;
-    return s * 0x2545F4914F6CDD1Dull;
-  }
-  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-};
 
 double rms(const Points& src, const Points& dst, const Pairs& pairs,
            const std::vector<unsigned char>& in, const Eigen::Isometry3d& T) {
@@ -61,7 +51,7 @@ RigidEstimate ransac_rigid(const Points& src, const Points& dst, const Pairs& pa
   const int n = static_cast<int>(pairs.size());
   inlier.assign(pairs.size(), 0);
   if (n < 3) return est;
-  Rng rng(cfg.seed);
+  RansacRng rng(cfg.seed);
   const double tol2 = cfg.inlier_tol_m * cfg.inlier_tol_m;
   int best = 0;
   Eigen::Isometry3d best_T = Eigen::Isometry3d::Identity();

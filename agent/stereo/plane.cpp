@@ -6,22 +6,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "stereo/ransac_rng.h"
+
 namespace vireo::stereo {
 
 namespace {
-
-/// xorshift64*: small, deterministic, the same on every platform.
-struct Rng {
-  std::uint64_t s;
-  explicit Rng(std::uint64_t seed) : s(seed * 0x9E3779B97F4A7C15ull + 1) {}
-  std::uint64_t next() {
-    s ^= s >> 12;
-    s ^= s << 25;
-    s ^= s >> 27;
-    return s * 0x2545F4914F6CDD1Dull;
-  }
-  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-};
 
 bool solve3(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
             DisparityPlane& out) {
@@ -98,7 +87,7 @@ PlaneFit fit_plane(const std::vector<Eigen::Vector3d>& uvd, const camera::Pinhol
     fit.reason = e.str();
     return fit;
   }
-  Rng rng(cfg.seed);
+  RansacRng rng(cfg.seed);
   int best = -1;
   DisparityPlane best_plane;
   for (int it = 0; it < cfg.ransac_iterations; ++it) {
