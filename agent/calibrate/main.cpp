@@ -101,17 +101,22 @@ protocol::Result<Detected, std::string> detect(const std::vector<std::string>& f
   return d;
 }
 
+/// --rate and --T-BS into the sensor.yaml extras; "" or why --T-BS does not parse.
+std::string read_extras(const Common& c, calibrate::SensorExtras& extras) {
+  extras.rate_hz = c.rate_hz;
+  if (c.body_T_sensor.empty()) return {};
+  auto T = calibrate::parse_pose(c.body_T_sensor, "--T-BS");
+  if (!T) return T.error();
+  extras.body_T_sensor = *T;
+  return {};
+}
+
 int run_omni(const Common& c, const std::vector<std::string>& images, const std::string& output,
              bool mirror_reversed) {
   auto board = calibrate::parse_board(c.board_spec, c.square_m);
   if (!board) return fail(board.error());
   calibrate::SensorExtras extras;
-  extras.rate_hz = c.rate_hz;
-  if (!c.body_T_sensor.empty()) {
-    auto T = calibrate::parse_pose(c.body_T_sensor, "--T-BS");
-    if (!T) return fail(T.error());
-    extras.body_T_sensor = *T;
-  }
+  if (const std::string why = read_extras(c, extras); !why.empty()) return fail(why);
   auto det = detect(images, *board, true);
   if (!det) return fail(det.error());
   std::vector<calibrate::View> good;
@@ -182,12 +187,7 @@ int run_stereo(const Common& c, const std::vector<std::string>& left,
                 std::to_string(right.size()) + ": give them in pairs");
   }
   calibrate::SensorExtras extras;
-  extras.rate_hz = c.rate_hz;
-  if (!c.body_T_sensor.empty()) {
-    auto T = calibrate::parse_pose(c.body_T_sensor, "--T-BS");
-    if (!T) return fail(T.error());
-    extras.body_T_sensor = *T;
-  }
+  if (const std::string why = read_extras(c, extras); !why.empty()) return fail(why);
   auto l = detect(left, *board, true);
   if (!l) return fail(l.error());
   auto r = detect(right, *board, true);
