@@ -9,7 +9,8 @@
 
 namespace vireo::gstracking {
 
-TemplateSelector::TemplateSelector(gslive::ThumbnailView* view) : QObject(view), view_(view) {
+TemplateSelector::TemplateSelector(gslive::ThumbnailView* view)
+    : QObject(view), view_(view), watched_(view) {
   setObjectName(QStringLiteral("templateSelector"));
   if (view->focusPolicy() == Qt::NoFocus) view->setFocusPolicy(Qt::ClickFocus);
   view->installEventFilter(this);
@@ -25,7 +26,9 @@ std::optional<QRectF> TemplateSelector::dragBoxPx() const {
 }
 
 bool TemplateSelector::eventFilter(QObject* watched, QEvent* event) {
-  if (watched != view_) return false;
+  // Compared as QObject: while the view is being destroyed (events still come, e.g. Hide from
+  // ~QWidget) it is no longer a ThumbnailView, and QPointer<ThumbnailView> would downcast it.
+  if (watched != watched_) return false;
   switch (event->type()) {
     case QEvent::MouseButtonPress: {
       const auto* e = static_cast<QMouseEvent*>(event);

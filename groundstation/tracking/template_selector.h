@@ -60,6 +60,7 @@ class TemplateSelector : public QObject {
   void endDrag();
 
   QPointer<gslive::ThumbnailView> view_;
+  const QObject* watched_;  ///< the same view, only compared with (never dereferenced)
   bool dragging_ = false;
   protocol::ThumbnailInfo press_info_;  ///< the frame on screen at press
   QPointF press_px_, current_px_;       ///< full-resolution pixels of that frame

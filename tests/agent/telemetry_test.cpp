@@ -45,8 +45,8 @@ const protocol::ControllerStatus* slot(const protocol::AgentHealth& h, const std
 
 class Telemetry : public LiveAgent {
  protected:
-  void start_sim() {
-    start({"--source", "sim", "--scenario", "manual"});
+  void start_sim(const std::string& scenario = "manual") {
+    start({"--source", "sim", "--scenario", scenario});
     ASSERT_TRUE(gs_->wait_connected(5s)) << agent_->stderr_text();
     // The simulator builds its world on the source thread first.
     ASSERT_TRUE(gs_->wait_health(
@@ -271,14 +271,15 @@ using Status = protocol::CommandOutcome::Status;
 
 // The tracking loop over the link: selection on a thumbnail frame, its state, release.
 TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
-  start_sim();
+  // A hover with the ground mark at the image centre: wherever the first thumbnail falls, the
+  // box below is on the mark (in the manual flight the roll doublet moves it after 1.5 s).
+  start_sim("hover-static-target");
   auto command = [&](protocol::CommandKind k, std::vector<std::uint8_t> body) {
     auto r = gs_->command(k, std::move(body), 3s);
     EXPECT_TRUE(r.has_value());
     return r.value_or(protocol::CommandOutcome{});
   };
-  // The operator looks at a tracking-camera thumbnail: the manual scenario's ground mark is at
-  // the image centre at the start.
+  // The operator looks at a tracking-camera thumbnail.
   ASSERT_EQ(command(CommandKind::set_thumbnails,
                     protocol::encode_struct(protocol::SetThumbnails{"cam_track", 320, 70, 10}))
                 .status,

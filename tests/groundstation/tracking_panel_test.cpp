@@ -1,7 +1,8 @@
 // The tracking camera in the ground station: drag-to-select on the live picture (exact
 // full-resolution boxes, the frame seen at press, refusals with reasons), the tracked-box overlay
 // (pixels where the box is, coloured by state), the tracking dock's charts and heading switch,
-// the commands they become, and the whole loop against the real vireo-agent (manual scenario).
+// the commands they become, and the whole loop against the real vireo-agent (hover-static-target
+// scenario).
 #include <gtest/gtest.h>
 
 #include <QLabel>
@@ -398,7 +399,8 @@ TEST(TrackingPanel, ConnectCommandsHandsTheRequestsToTheLinkWorker) {
 // ---- Against the real agent ------------------------------------------------------------------
 
 struct RealAgentLoop {
-  RealAgentLoop() : agent(files.keyFile(), {"--source", "sim", "--scenario", "manual"}) {
+  RealAgentLoop()
+      : agent(files.keyFile(), {"--source", "sim", "--scenario", "hover-static-target"}) {
     view.resize(640, 480);  // a 320x240 thumbnail drawn at 640x480: 1 widget px = 1 frame px
     view.show();
     view.setCamera(QString::fromLatin1(gstracking::kTrackingCamera));
@@ -470,18 +472,16 @@ TEST(RealAgentTracking, SelectOnTheMarkTracksThenReleaseAndHeadingSwitchFollow) 
   ASSERT_EQ(t.view.frame().info.camera, "cam_track");
   ASSERT_EQ(t.view.frame().image.size(), QSize(320, 240));
   ASSERT_EQ(t.view.mapping().imageRect(), QRectF(0, 0, 640, 480));
-  ASSERT_FALSE(t.states.empty()) << "TrackingState streams at 30 Hz from the start";
+  ASSERT_TRUE(wait_until([&] { return !t.states.empty(); }, 3000))
+      << "TrackingState streams at 30 Hz from the start";
   EXPECT_EQ(t.states.back().state, 0) << "idle before a selection";
 
-  // The manual pilot holds still for the first 1.5 s, with the mark at the image centre (the
-  // scripted --select cam_track:301,220,36,36 of tests/agent); then the roll doublet starts
-  // and, without the loop, takes it out of the picture. Select on a frame from before that.
+  // The vehicle hovers with the ground mark at the image centre (301,220 36x36 px around it),
+  // whenever the thumbnail comes: a slow machine cannot make the test miss it.
   const gslink::ThumbnailFrame seen = t.view.frame();
   std::printf("[          ] drag on cam_track frame %llu at %.3f s of source time\n",
               static_cast<unsigned long long>(seen.info.frame_sequence),
               static_cast<double>(seen.info.stamp_ns) / 1e9);
-  ASSERT_LT(seen.info.stamp_ns, 1'300'000'000)
-      << "the first cam_track thumbnail came too late to find the mark at the centre";
   QSignalSpy selected(&t.panel, &TrackingPanel::selectRequested);
   QTest::mousePress(&t.view, Qt::LeftButton, {}, QPoint(301, 220));
   QTest::mouseMove(&t.view, QPoint(320, 240));
@@ -512,7 +512,7 @@ TEST(RealAgentTracking, SelectOnTheMarkTracksThenReleaseAndHeadingSwitchFollow) 
   EXPECT_NEAR(first->v_px, 237.5, 30);
   EXPECT_NEAR(first->box_width_px, 36, 4);
   EXPECT_GE(first->features, 5);
-  // A second of the closed loop through the roll doublet: still tracking, near the centre.
+  // A second of the closed loop in the gusts: still tracking, near the centre.
   pump_for(1000);
   const protocol::TrackingState later = t.states.back();
   EXPECT_EQ(later.state, 1) << later.reason;
