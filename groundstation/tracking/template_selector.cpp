@@ -10,14 +10,14 @@
 namespace vireo::gstracking {
 
 TemplateSelector::TemplateSelector(gslive::ThumbnailView* view)
-    : QObject(view), view_(view), watched_(view) {
+    : QObject(view), view_(view), alive_(view) {
   setObjectName(QStringLiteral("templateSelector"));
   if (view->focusPolicy() == Qt::NoFocus) view->setFocusPolicy(Qt::ClickFocus);
   view->installEventFilter(this);
 }
 
 TemplateSelector::~TemplateSelector() {
-  if (view_) view_->removeEventFilter(this);
+  if (alive_) alive_->removeEventFilter(this);
 }
 
 std::optional<QRectF> TemplateSelector::dragBoxPx() const {
@@ -26,9 +26,7 @@ std::optional<QRectF> TemplateSelector::dragBoxPx() const {
 }
 
 bool TemplateSelector::eventFilter(QObject* watched, QEvent* event) {
-  // Compared as QObject: while the view is being destroyed (events still come, e.g. Hide from
-  // ~QWidget) it is no longer a ThumbnailView, and QPointer<ThumbnailView> would downcast it.
-  if (watched != watched_) return false;
+  if (!alive_ || watched != alive_.data()) return false;
   switch (event->type()) {
     case QEvent::MouseButtonPress: {
       const auto* e = static_cast<QMouseEvent*>(event);
@@ -130,7 +128,7 @@ void TemplateSelector::refuse(const QString& reason) {
 void TemplateSelector::endDrag() {
   dragging_ = false;
   emit dragChanged();
-  if (view_) view_->update();
+  if (alive_) view_->update();
 }
 
 }  // namespace vireo::gstracking

@@ -59,8 +59,11 @@ class TemplateSelector : public QObject {
   void refuse(const QString& reason);
   void endDrag();
 
-  QPointer<gslive::ThumbnailView> view_;
-  const QObject* watched_;  ///< the same view, only compared with (never dereferenced)
+  // The view, and a guard that goes null when it is destroyed. The guard is a QObject pointer:
+  // while the view is being destroyed (~QWidget still sends events) it is no longer a
+  // ThumbnailView, and a QPointer<ThumbnailView> would downcast it (UBSan).
+  gslive::ThumbnailView* view_;
+  QPointer<QObject> alive_;
   bool dragging_ = false;
   protocol::ThumbnailInfo press_info_;  ///< the frame on screen at press
   QPointF press_px_, current_px_;       ///< full-resolution pixels of that frame
