@@ -56,9 +56,12 @@ TEST(RealAgentLive, SimThumbnailsAndVehicleStateReachTheViewAndTheCharts) {
   const auto* roll_truth = charts.chart(Quantity::roll_deg).series("truth");
   ASSERT_TRUE(alt && alt_truth && roll && roll_truth);
   ASSERT_GE(alt->points().size(), 30);
-  // ~1.5 s of 20 Hz states span ~1.5 s of source time.
+  // States come at 20 Hz of wall time, so 0.05 s of source time apart while the source keeps
+  // real time, and less when a loaded (or sanitizer-built) simulator falls behind it; never more.
   const double span_s = alt->points().back().x() - alt->points().front().x();
-  EXPECT_NEAR(span_s / (alt->points().size() - 1), 0.05, 0.02);
+  const double spacing_s = span_s / static_cast<double>(alt->points().size() - 1);
+  EXPECT_GT(spacing_s, 0.005);
+  EXPECT_LT(spacing_s, 0.07);
   for (const QPointF& p : alt->points()) {
     EXPECT_GT(p.y(), 15.0);  // the manual flight holds about 20 m
     EXPECT_LT(p.y(), 25.0);
