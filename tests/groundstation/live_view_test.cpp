@@ -68,9 +68,10 @@ TEST(LiveView, ShowsThumbnailsWithTheirSizeAndRateThenGoesStaleWhenTheAgentStops
   EXPECT_GT(br.blue(), 220);
   EXPECT_GT(br.green(), 220);
 
-  // 2.5 s of a 10 Hz stream: ~10 Hz measured over the last 2 s.
+  // 2.5 s of a 10 Hz stream: ~10 Hz measured over the last 2 s (+-2.5: a sanitizer build with
+  // another agent test beside it delivers in bursts).
   pump_for(2500);
-  EXPECT_NEAR(c.view().rateHz(), 10.0, 1.5);
+  EXPECT_NEAR(c.view().rateHz(), 10.0, 2.5);
   EXPECT_GE(c.view().framesShown(), 20u);
   EXPECT_EQ(c.view().status(), VideoStatus::live);
   const QString text = c.view().overlayText();
