@@ -1,5 +1,6 @@
 #include "runtime/tracking_loop.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vireo::runtime {
@@ -35,6 +36,17 @@ std::vector<std::uint8_t> firing(const fuzzy::Controller& c, double err, double 
   return out;
 }
 
+// A frame the loop dropped under load is not in the ring, but the operator may have picked its
+// thumbnail; the nearest frame the loop kept, up to two frame periods away, stands in for it.
+tracking::TrackerConfig tracker_config(const io::CameraInfo& camera) {
+  tracking::TrackerConfig cfg;
+  if (camera.rate_hz > 0) {
+    cfg.stamp_tolerance_ns = std::max(
+        cfg.stamp_tolerance_ns, static_cast<std::int64_t>(std::llround(2e9 / camera.rate_hz)));
+  }
+  return cfg;
+}
+
 }  // namespace
 
 protocol::Result<std::unique_ptr<TrackingLoop>, std::string> TrackingLoop::create(
@@ -59,6 +71,7 @@ TrackingLoop::TrackingLoop(const io::CameraInfo& camera, const control::Controll
       config_(std::move(config)),
       publish_(std::move(publish)),
       log_(std::move(log)),
+      tracker_(tracker_config(camera)),
       heading_enabled_(config_.heading_control),
       worker_(std::make_unique<LoopWorker>("tracking", camera.rate_hz > 0 ? 1 / camera.rate_hz : 1,
                                            config_.lockstep)) {}
@@ -116,13 +129,14 @@ void TrackingLoop::on_frame(const io::Frame& frame) {
 
 std::string TrackingLoop::apply_selection(const cv::Rect2d& box,
                                           std::optional<std::uint64_t> frame_id,
-                                          std::int64_t stamp_ns) {
+                                          std::int64_t stamp_ns, std::uint64_t* used_frame_id) {
   std::lock_guard lock(mutex_);
   if (ring_.empty()) return "select_template: no frame of " + camera_.name + " yet";
   const tracking::Selection sel = frame_id && ring_.find_id(*frame_id)
                                       ? tracker_.select(ring_, box, *frame_id)
                                       : tracker_.select_at_stamp(ring_, box, stamp_ns);
   if (!sel.accepted) return "select_template: " + sel.reason;
+  if (used_frame_id) *used_frame_id = sel.template_frame_id;
   control::ServoConfig cfg;
   cfg.image_width_px = camera_.width;
   cfg.image_height_px = camera_.height;
@@ -149,11 +163,15 @@ std::string TrackingLoop::select(const protocol::SelectTemplate& s) {
   for (double x : v) {
     if (!std::isfinite(x)) return "select_template: box is not finite";
   }
+  std::uint64_t used = s.frame_sequence;
   const std::string why = apply_selection(cv::Rect2d(s.x_px, s.y_px, s.width_px, s.height_px),
-                                          s.frame_sequence, s.stamp_ns);
+                                          s.frame_sequence, s.stamp_ns, &used);
   if (why.empty()) {
-    log_("template selected on " + s.camera + " frame " + std::to_string(s.frame_sequence) + ": " +
-         std::to_string(static_cast<int>(s.width_px)) + "x" +
+    std::string msg = "template selected on " + s.camera + " frame " + std::to_string(used);
+    if (used != s.frame_sequence) {
+      msg += " (frame " + std::to_string(s.frame_sequence) + " was dropped by the loop)";
+    }
+    log_(msg + ": " + std::to_string(static_cast<int>(s.width_px)) + "x" +
          std::to_string(static_cast<int>(s.height_px)) + " px");
   }
   return why;

@@ -68,8 +68,9 @@ class TrackingLoop {
   TrackingLoop(const io::CameraInfo& camera, const control::ControllerSet& controllers,
                io::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log);
   void process(const io::Frame& frame, double vehicle_yaw_rad, double pan_cmd, double tilt_cmd);
+  /// "" when applied (and *used_frame_id, when given, is the ring frame the template came from).
   std::string apply_selection(const cv::Rect2d& box, std::optional<std::uint64_t> frame_id,
-                              std::int64_t stamp_ns);
+                              std::int64_t stamp_ns, std::uint64_t* used_frame_id = nullptr);
   void row(const io::Frame& f, const tracking::TrackResult& r, const control::ServoTick& t);
 
   io::CameraInfo camera_;

@@ -1,6 +1,10 @@
 # The agent: its command line in-process, then the real vireo-agent process over loopback UDP.
 
 vireo_test(vireo-test-agent-options SOURCES options_test.cpp DEPS vireo::runtime LABELS unit)
+vireo_test(vireo-test-agent-tracking-loop SOURCES tracking_loop_test.cpp DEPS vireo::runtime
+           LABELS unit)
+target_compile_definitions(vireo-test-agent-tracking-loop
+  PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")
 
 # Test support shared by the process-level tests: spawning the agent, a test ground station.
 add_library(vireo_agent_test_support STATIC agent_process.cpp ground_station.cpp)

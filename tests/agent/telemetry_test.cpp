@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -269,6 +270,20 @@ namespace {
 using namespace std::chrono_literals;
 using Status = protocol::CommandOutcome::Status;
 
+// One line per state: what a failed tracking check needs to be diagnosed.
+std::string state_trace(const std::vector<protocol::TrackingState>& states) {
+  std::string out;
+  char line[160];
+  for (const auto& st : states) {
+    std::snprintf(line, sizeof line,
+                  "t %.3f s frame %llu state %d u %.1f v %.1f zncc %.2f pan %.1f tilt %.1f %s\n",
+                  st.stamp_ns * 1e-9, static_cast<unsigned long long>(st.frame_sequence), st.state,
+                  st.u_px, st.v_px, st.match_score, st.pan_cmd, st.tilt_cmd, st.reason.c_str());
+    out += line;
+  }
+  return out;
+}
+
 // The tracking loop over the link: selection on a thumbnail frame, its state, release.
 TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
   // A hover with the ground mark at the image centre: wherever the first thumbnail falls, the
@@ -279,17 +294,27 @@ TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
     EXPECT_TRUE(r.has_value());
     return r.value_or(protocol::CommandOutcome{});
   };
-  // The operator looks at a tracking-camera thumbnail.
+  // The operator looks at a tracking-camera thumbnail once the loop is running (its idle states
+  // come in): before that a selection is rightly refused, "no frame of cam_track yet".
+  std::optional<std::uint64_t> loop_frame;
+  for (int k = 0; k < 250 && !loop_frame; ++k) {
+    std::this_thread::sleep_for(20ms);
+    const auto states = gs_->tracking_states();
+    if (!states.empty()) loop_frame = states.back().frame_sequence;
+  }
+  ASSERT_TRUE(loop_frame.has_value()) << agent_->stderr_text();
   ASSERT_EQ(command(CommandKind::set_thumbnails,
                     protocol::encode_struct(protocol::SetThumbnails{"cam_track", 320, 70, 10}))
                 .status,
             Status::applied);
   std::optional<protocol::Thumbnail> seen;
-  for (int k = 0; k < 100 && !seen; ++k) {
+  for (int k = 0; k < 250 && !seen; ++k) {
     std::this_thread::sleep_for(20ms);
     for (const auto& bytes : gs_->thumbnails()) {
       auto t = protocol::decode_thumbnail(bytes);
-      if (t.ok() && t->info.camera == "cam_track") seen = *t;
+      if (t.ok() && t->info.camera == "cam_track" && t->info.frame_sequence >= *loop_frame) {
+        seen = *t;
+      }
     }
   }
   ASSERT_TRUE(seen.has_value());
@@ -310,14 +335,24 @@ TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
   r = command(CommandKind::select_template, protocol::encode_struct(sel));
   ASSERT_EQ(r.status, Status::applied) << r.reason;
   EXPECT_TRUE(agent_->wait_for_stderr("template selected on cam_track", 1s));
-  std::this_thread::sleep_for(1000ms);
-  const auto states = gs_->tracking_states();
-  ASSERT_FALSE(states.empty());
-  const auto& last = states.back();
-  EXPECT_EQ(last.state, 1) << last.reason;  // tracking
-  EXPECT_GT(last.features, 5);
-  EXPECT_GT(last.match_score, 0.7f);
-  EXPECT_EQ(last.pan_rules.size(), 49u);
+  // Tracking states with the template's evidence and the controllers' rule strengths come back.
+  // Whether the closed loop then keeps the mark is the agent's and closed-loop tests' part, in
+  // lock-step: here the agent runs in real time on a CI machine shared with other tests, where
+  // a starved loop's latency can shake the platform off the mark.
+  std::optional<protocol::TrackingState> tracked;
+  for (int k = 0; k < 150 && !tracked; ++k) {
+    std::this_thread::sleep_for(20ms);
+    for (const auto& st : gs_->tracking_states()) {
+      if (st.state == 1 && st.frame_sequence > sel.frame_sequence) tracked = st;
+    }
+  }
+  ASSERT_TRUE(tracked.has_value()) << state_trace(gs_->tracking_states()) << "agent:\n"
+                                   << agent_->stderr_text();
+  EXPECT_GT(tracked->features, 5);
+  EXPECT_GT(tracked->match_score, 0.7f);
+  EXPECT_EQ(tracked->pan_rules.size(), 49u);
+  EXPECT_NEAR(tracked->u_px, 319, 20);  // on the mark, not somewhere else
+  EXPECT_NEAR(tracked->v_px, 238, 20);
   // Heading control on and off, then release; a second release has nothing to release.
   EXPECT_EQ(command(CommandKind::set_heading_control,
                     protocol::encode_struct(protocol::SetHeadingControl{1}))
@@ -328,9 +363,18 @@ TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
                 .reason,
             "set_heading_control: malformed body");
   EXPECT_EQ(command(CommandKind::release_template, {}).status, Status::applied);
+  const std::uint64_t released_after = gs_->tracking_states().back().frame_sequence;
   EXPECT_EQ(command(CommandKind::release_template, {}).reason, "release_template: no template");
-  std::this_thread::sleep_for(300ms);
-  EXPECT_EQ(gs_->tracking_states().back().state, 0);  // idle
+  // The loop's next states are idle.
+  std::optional<protocol::TrackingState> after;
+  for (int k = 0; k < 150 && !after; ++k) {
+    std::this_thread::sleep_for(20ms);
+    for (const auto& st : gs_->tracking_states()) {
+      if (st.frame_sequence > released_after + 1) after = st;
+    }
+  }
+  ASSERT_TRUE(after.has_value());
+  EXPECT_EQ(after->state, 0) << after->reason;  // idle
 }
 
 // --speed max with a scripted selection is deterministic, closed loop included.
