@@ -35,8 +35,8 @@ void Servoing::reset() {
   handover_ = false;
 }
 
-ServoTick Servoing::tick(std::optional<std::pair<double, double>> target_px,
-                         double vehicle_yaw_rad) {
+ServoTick Servoing::tick(std::optional<std::pair<double, double>> target_px, double vehicle_yaw_rad,
+                         std::optional<std::pair<double, double>> frame_cmd) {
   ServoTick t;
   const auto pan = controllers_.snapshot("pan");
   const auto tilt = controllers_.snapshot("tilt");
@@ -56,13 +56,24 @@ ServoTick Servoing::tick(std::optional<std::pair<double, double>> target_px,
     t.heading_cmd_rad = heading_cmd_rad_;
     return t;
   }
-  t.err_u_px = target_px->first - config_.image_width_px / 2;
-  t.err_v_px = target_px->second - config_.image_height_px / 2;
-  if (last_err_) {
-    t.derr_u_px = t.err_u_px - last_err_->first;
-    t.derr_v_px = t.err_v_px - last_err_->second;
+  if (frame_cmd) {
+    // Pan and tilt up by one count move the scene left by pan_px_per_cnt·cos(tilt) and up by
+    // tilt_px_per_cnt px at the image centre.
+    const double tilt_rad = config_.tilt_min_rad + frame_cmd->second * config_.tilt_rad_per_cnt;
+    t.unseen_u_px = -(pan_cmd_ - frame_cmd->first) * config_.pan_px_per_cnt * std::cos(tilt_rad);
+    t.unseen_v_px = -(tilt_cmd_ - frame_cmd->second) * config_.tilt_px_per_cnt;
   }
-  last_err_ = {t.err_u_px, t.err_v_px};
+  const double seen_u_px = target_px->first - config_.image_width_px / 2;
+  const double seen_v_px = target_px->second - config_.image_height_px / 2;
+  t.err_u_px = seen_u_px + t.unseen_u_px;
+  t.err_v_px = seen_v_px + t.unseen_v_px;
+  // The derivative is the image's own motion: the unseen shift jumps with every command issued,
+  // and differencing it would feed the loop's own moves back as a kick.
+  if (last_err_) {
+    t.derr_u_px = seen_u_px - last_err_->first;
+    t.derr_v_px = seen_v_px - last_err_->second;
+  }
+  last_err_ = {seen_u_px, seen_v_px};
 
   // The vehicle's own turn since the last frame, taken off the pan before it shows as error.
   if (config_.yaw_feedforward && last_yaw_rad_ && config_.pan_rad_per_cnt > 0) {

@@ -16,6 +16,13 @@
 ///   nose in image pixels, err_u + pan_px_per_cnt * (pan - centre), so the vehicle turns to
 ///   face the target and the platform returns toward its centre instead of resting at a limit.
 ///
+/// Latency compensation (also not in the paper): a loop running late sees frames taken before
+/// its last commands took effect, and acting on their error again overshoots (measured in
+/// tests/closed_loop). Given the platform's commands at the frame (its report), the image shift
+/// still to come from the commands issued since is taken off the error: the controllers act on
+/// the error the image will show once the platform has done what it was told. In lock-step the
+/// report equals the last command and nothing changes.
+///
 /// No target → hold: the servo commands stay where they are, the heading stays at its last
 /// command, and the error and yaw history restart so the first frame after re-acquisition has
 /// no derivative or feed-forward kick.
@@ -44,6 +51,12 @@ struct ServoConfig {
   double pan_rad_per_cnt = 3.14159265358979323846 / 255;
   double pan_px_per_cnt = 8.45;
   bool yaw_feedforward = true;
+  /// Latency compensation: tilt radians per count (0..255 over -30..+90° on the sim's mount),
+  /// the tilt at count 0 (down positive; the pan's image scale is pan_px_per_cnt·cos(tilt)), and
+  /// image pixels per tilt count (focal length in px times tilt_rad_per_cnt).
+  double tilt_rad_per_cnt = 2 * 3.14159265358979323846 / 3 / 255;
+  double tilt_min_rad = -3.14159265358979323846 / 6;
+  double tilt_px_per_cnt = 686 * (2 * 3.14159265358979323846 / 3 / 255);
   /// Hand-over: engage beyond this pan angle off centre (target on that side), release within
   /// the second.
   double handover_engage_rad = 60 * 3.14159265358979323846 / 180;
@@ -51,9 +64,12 @@ struct ServoConfig {
 };
 
 struct ServoTick {
-  bool target = false;                  ///< a target centre was given this frame
-  double err_u_px = 0, err_v_px = 0;    ///< target centre minus image centre (+ right, + down)
-  double derr_u_px = 0, derr_v_px = 0;  ///< change since the previous frame with a target
+  bool target = false;                      ///< a target centre was given this frame
+  double err_u_px = 0, err_v_px = 0;        ///< controller input: target centre minus image centre
+                                            ///< (+ right, + down), less the unseen shift
+  double unseen_u_px = 0, unseen_v_px = 0;  ///< image shift still to come from commands issued
+                                            ///< after the frame (latency compensation)
+  double derr_u_px = 0, derr_v_px = 0;      ///< change since the previous frame with a target
   double yaw_ff_cnt = 0;    ///< pan feed-forward for the vehicle's heading change (counts)
   double bearing_u_px = 0;  ///< heading controller's error input: err_u + pan offset (px)
   double pan_move_cnt = 0, tilt_move_cnt = 0;  ///< controller outputs (0 when holding)
@@ -71,7 +87,10 @@ class Servoing {
 
   /// One tracking frame. `target_px`: the target centre in full-resolution pixels, or nullopt
   /// (lost / no selection). `vehicle_yaw_rad`: the vehicle's current heading (onboard state).
-  ServoTick tick(std::optional<std::pair<double, double>> target_px, double vehicle_yaw_rad);
+  /// `frame_cmd`: the platform's pan and tilt commands when the frame was taken, as it reported
+  /// them; nullopt (no report, or a recorded flight the commands do not move) = no compensation.
+  ServoTick tick(std::optional<std::pair<double, double>> target_px, double vehicle_yaw_rad,
+                 std::optional<std::pair<double, double>> frame_cmd = std::nullopt);
 
   void set_heading_enabled(bool on);
   bool heading_enabled() const { return config_.heading_enabled; }

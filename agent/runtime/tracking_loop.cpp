@@ -92,6 +92,7 @@ void TrackingLoop::on_onboard(const io::OnboardSample& s) {
 void TrackingLoop::on_pantilt(const io::PanTiltSample& s) {
   pantilt_cmd_[0] = s.pan_cmd;
   pantilt_cmd_[1] = s.tilt_cmd;
+  pantilt_reported_ = true;
 }
 
 void TrackingLoop::on_frame(const io::Frame& frame) {
@@ -100,13 +101,16 @@ void TrackingLoop::on_frame(const io::Frame& frame) {
   // values whatever the threads do.
   const double yaw = vehicle_yaw_rad_;
   const double pan = pantilt_cmd_[0], tilt = pantilt_cmd_[1];
+  // The platform's report at this frame, for the servoing's latency compensation: only where
+  // our commands move the platform (a recorded flight's platform did what its pilot did).
+  const bool reported = pantilt_reported_ && actuators_ != nullptr;
   if (first_stamp_ns_ < 0) first_stamp_ns_ = frame.stamp_ns;
   bool scripted = false;
   if (config_.select && !scripted_done_ &&
       static_cast<double>(frame.stamp_ns - first_stamp_ns_) * 1e-9 >= config_.select->at_s) {
     scripted = scripted_done_ = true;
   }
-  worker_->submit([this, frame, yaw, pan, tilt, scripted] {
+  worker_->submit([this, frame, yaw, pan, tilt, reported, scripted] {
     {
       std::lock_guard lock(mutex_);
       ring_.push(frame.image, frame.stamp_ns, frame.sequence);
@@ -122,7 +126,7 @@ void TrackingLoop::on_frame(const io::Frame& frame) {
       log_(why.empty() ? "--select: template taken at " + std::to_string(s.at_s) + " s"
                        : "--select: " + why);
     }
-    process(frame, yaw, pan, tilt);
+    process(frame, yaw, pan, tilt, reported);
   });
   if (config_.lockstep) worker_->wait_idle();
 }
@@ -146,8 +150,13 @@ std::string TrackingLoop::apply_selection(const cv::Rect2d& box,
   if (camera_.pantilt && camera_.pantilt->pan_max_rad > camera_.pantilt->pan_min_rad) {
     cfg.pan_rad_per_cnt = (camera_.pantilt->pan_max_rad - camera_.pantilt->pan_min_rad) / 255;
   }
+  if (camera_.pantilt && camera_.pantilt->tilt_max_rad > camera_.pantilt->tilt_min_rad) {
+    cfg.tilt_rad_per_cnt = (camera_.pantilt->tilt_max_rad - camera_.pantilt->tilt_min_rad) / 255;
+    cfg.tilt_min_rad = camera_.pantilt->tilt_min_rad;
+  }
   if (camera_.model == io::CameraInfo::Model::pinhole && camera_.intrinsics.size() == 4) {
     cfg.pan_px_per_cnt = std::abs(camera_.intrinsics[0]) * cfg.pan_rad_per_cnt;
+    cfg.tilt_px_per_cnt = std::abs(camera_.intrinsics[1]) * cfg.tilt_rad_per_cnt;
   }
   servo_ = std::make_unique<control::Servoing>(controllers_, cfg, last_pantilt_cmd_[0],
                                                last_pantilt_cmd_[1]);
@@ -196,7 +205,7 @@ void TrackingLoop::set_heading_control(bool on) {
 }
 
 void TrackingLoop::process(const io::Frame& frame, double vehicle_yaw_rad, double pan_cmd,
-                           double tilt_cmd) {
+                           double tilt_cmd, bool cmd_reported) {
   std::lock_guard lock(mutex_);
   last_pantilt_cmd_[0] = pan_cmd;
   last_pantilt_cmd_[1] = tilt_cmd;
@@ -205,7 +214,9 @@ void TrackingLoop::process(const io::Frame& frame, double vehicle_yaw_rad, doubl
   if (servo_) {
     std::optional<std::pair<double, double>> target;
     if (r.valid()) target = std::make_pair(r.centre_px.x, r.centre_px.y);
-    t = servo_->tick(target, vehicle_yaw_rad);
+    std::optional<std::pair<double, double>> frame_cmd;
+    if (cmd_reported) frame_cmd = std::make_pair(pan_cmd, tilt_cmd);
+    t = servo_->tick(target, vehicle_yaw_rad, frame_cmd);
     if (actuators_) {
       actuators_->command_pantilt(t.pan_cmd, t.tilt_cmd);
       if (t.heading_cmd_rad) {

@@ -2,7 +2,10 @@
 /// The tracking loop (paper §5): every frame of the pan-tilt camera goes into the frame ring and
 /// the tracker; the target centre goes into the servoing controllers, whose outputs command the
 /// platform's servos and, when engaged, the vehicle's heading through the source's actuators
-/// (the simulator's; a dataset has none and the commands are only reported). Publishes a
+/// (the simulator's; a dataset has none and the commands are only reported). Where the commands
+/// move the platform, each frame goes to the servoing with the platform's reported commands at
+/// that frame, so a loop running late does not act again on moves the frame does not show yet
+/// (control/servoing.h, "Latency compensation"). Publishes a
 /// TrackingState per frame and writes tracking.csv (design.md §3.1) with --estimates.
 ///
 /// Threads: on_frame()/on_state() run on the source thread and hand the frame to the loop's
@@ -67,7 +70,8 @@ class TrackingLoop {
  private:
   TrackingLoop(const io::CameraInfo& camera, const control::ControllerSet& controllers,
                io::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log);
-  void process(const io::Frame& frame, double vehicle_yaw_rad, double pan_cmd, double tilt_cmd);
+  void process(const io::Frame& frame, double vehicle_yaw_rad, double pan_cmd, double tilt_cmd,
+               bool cmd_reported);
   /// "" when applied (and *used_frame_id, when given, is the ring frame the template came from).
   std::string apply_selection(const cv::Rect2d& box, std::optional<std::uint64_t> frame_id,
                               std::int64_t stamp_ns, std::uint64_t* used_frame_id = nullptr);
@@ -84,6 +88,7 @@ class TrackingLoop {
   // Source thread only.
   double vehicle_yaw_rad_ = 0;
   double pantilt_cmd_[2] = {127.5, 127.5};
+  bool pantilt_reported_ = false;  ///< the source has reported the platform's commands
   std::int64_t first_stamp_ns_ = -1;
   bool scripted_done_ = false;
 

@@ -460,8 +460,10 @@ struct TrackingState {
     v("features", features, "", "inlier features this frame");
     v("match_score", match_score, "", "ZNCC of the patch against the template, -1..1");
     v("reason", bounded(reason, 64), "", "why not tracking; empty while tracking");
-    v("err_u_px", err_u_px, "px", "controller input: target minus image centre, + right");
-    v("err_v_px", err_v_px, "px", "controller input: target minus image centre, + down");
+    v("err_u_px", err_u_px, "px",
+      "controller input: target minus image centre, + right, less the servo shift still to come");
+    v("err_v_px", err_v_px, "px",
+      "controller input: target minus image centre, + down, less the servo shift still to come");
     v("derr_u_px", derr_u_px, "px/frame", "controller input: change of err_u_px");
     v("derr_v_px", derr_v_px, "px/frame", "controller input: change of err_v_px");
     v("pan_move_cnt", pan_move_cnt, "count", "pan controller output this frame");

@@ -1,7 +1,8 @@
 // The tracking loop closed in the simulator, against truth (issue 7): the static mark during the
 // hand-flown `manual` flight, the van of `track-van`, deselect and reselect as in the paper, and
-// a target occluded for 2 s then re-acquired. 20 s (or shorter) runs here; the full-length runs
-// that the bars name come from vireo-closed-loop (docs/tracking-and-control.md).
+// a target occluded for 2 s then re-acquired, and a loop running late. 20 s (or shorter) runs here;
+// the full-length runs that the bars name come from vireo-closed-loop
+// (docs/tracking-and-control.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -78,6 +79,26 @@ TEST(ClosedLoop, VanIsNeverLostInTrackVan) {
   EXPECT_LE(m.max_px, 60) << table(r);
   // The tracker holds a point on the van's visible side, not its 3-D centre: a steady offset.
   EXPECT_LE(std::hypot(m.drift_u.rms, m.drift_v.rms), 20) << table(r);
+}
+
+// A loop running three frames late (a loaded computer: the commands of frame k reach the
+// platform at frame k + 3). Acting on frames that do not yet show the last commands, the
+// paper's loop overshoots and loses the mark within a second; with the platform's reported
+// commands the servoing takes the unseen shift off the error and keeps it centred.
+TEST(ClosedLoop, ALoopThreeFramesLateKeepsTheMarkWithLatencyCompensation) {
+  RunConfig c = config(10);
+  c.latency_frames = 3;
+  const RunResult r = run(scenario("hover-static-target"), c);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_LE(r.metrics.rms_px, 5) << table(r);  // 20 s measured: RMS 1.8 px, max 6.6 px
+  EXPECT_LE(r.metrics.max_px, 15) << table(r);
+  EXPECT_EQ(r.metrics.longest_untracked_s, 0) << table(r);
+  // Without the compensation the same run loses the mark: the test is not free.
+  c.compensate_latency = false;
+  const RunResult u = run(scenario("hover-static-target"), c);
+  ASSERT_TRUE(u.error.empty()) << u.error;
+  EXPECT_GT(u.metrics.rms_px, 50) << table(u);
+  EXPECT_LT(u.metrics.tracked_fraction, 0.5) << table(u);
 }
 
 // The paper's deselect / reselect: release, the platform holds without a jump, select again

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -182,6 +183,7 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
   bool selected_once = false, released = false, reselected = false;
   std::int64_t first_ns = -1;
   cv::Mat image;
+  std::deque<control::ServoTick> pending;  // commands on their way to the platform
 
   auto select = [&](const Projection& p, const tracking::RingFrame& f) {
     const tracking::Selection s =
@@ -272,16 +274,24 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
     if (servo) {
       std::optional<std::pair<double, double>> target;
       if (r.valid()) target = std::make_pair(r.centre_px.x, r.centre_px.y);
-      rec.tick = servo->tick(target, onboard_yaw_rad);
-      sim.command_pantilt(rec.tick.pan_cmd, rec.tick.tilt_cmd);
-      if (rec.tick.heading_cmd_rad) {
-        sim.command_heading(*rec.tick.heading_cmd_rad);
-        heading_commanded = true;
-      } else if (heading_commanded) {
-        sim.release_heading();
-        heading_commanded = false;
+      std::optional<std::pair<double, double>> frame_cmd;
+      if (config.compensate_latency) frame_cmd = std::make_pair(pantilt_cmd[0], pantilt_cmd[1]);
+      rec.tick = servo->tick(target, onboard_yaw_rad, frame_cmd);
+      pending.push_back(rec.tick);
+      if (static_cast<int>(pending.size()) > config.latency_frames) {
+        const control::ServoTick& due = pending.front();
+        sim.command_pantilt(due.pan_cmd, due.tilt_cmd);
+        if (due.heading_cmd_rad) {
+          sim.command_heading(*due.heading_cmd_rad);
+          heading_commanded = true;
+        } else if (heading_commanded) {
+          sim.release_heading();
+          heading_commanded = false;
+        }
+        pending.pop_front();
       }
     } else {
+      pending.clear();
       rec.tick.pan_cmd = pantilt_cmd[0];
       rec.tick.tilt_cmd = pantilt_cmd[1];
     }

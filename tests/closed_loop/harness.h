@@ -38,6 +38,12 @@ struct RunConfig {
   std::optional<double> reselect_at_s;  ///< ... and select it again (true projection) here
   /// Paint the target's image region grey in the frames of [from, to) (an occluder).
   std::optional<std::pair<double, double>> occlude_s;
+  /// A loop running late: the commands of frame k reach the platform at frame k + this (0: as
+  /// the agent in lock-step, before the next frame).
+  int latency_frames = 0;
+  /// Give the servoing the platform's reported commands at each frame (as the agent does when
+  /// its source has actuators), so it compensates for commands not yet in the image.
+  bool compensate_latency = true;
   std::uint64_t seed = 0;  ///< 0: the scenario's
   tracking::TrackerConfig tracker;
   /// Controller texts by slot; a missing slot is read from controllers_dir/<slot>.json.

@@ -1,6 +1,7 @@
 // vireo-closed-loop: one closed-loop run in the simulator against truth (issue 7's bars).
 //   vireo-closed-loop SCENARIO [--duration S] [--heading on|off] [--seed N] [--csv FILE]
 //                     [--chart FILE.png] [--controllers DIR] [--select-at S]
+//                     [--latency-frames N] [--no-latency-compensation]
 // Prints the Table 3 block (mean, std, RMS, max of the pixel error) and the bar figures.
 #include <cstdlib>
 #include <fstream>
@@ -42,12 +43,16 @@ int main(int argc, char** argv) {
       config.controllers_dir = value();
     } else if (a == "--select-at") {
       config.select_at_s = std::stod(value());
+    } else if (a == "--latency-frames") {
+      config.latency_frames = std::stoi(value());
+    } else if (a == "--no-latency-compensation") {
+      config.compensate_latency = false;
     } else if (!a.empty() && a[0] != '-' && scenario.empty()) {
       scenario = a;
     } else {
       std::cerr << "usage: vireo-closed-loop SCENARIO [--duration S] [--heading on|off|auto] "
                    "[--seed N] [--csv FILE] [--chart FILE.png] [--controllers DIR] "
-                   "[--select-at S]\n"
+                   "[--select-at S] [--latency-frames N] [--no-latency-compensation]\n"
                    "  --heading auto (default): on for the manual pilot, off otherwise\n";
       return a == "--help" ? 0 : 2;
     }
@@ -74,7 +79,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cout << "vireo-closed-loop " << scenario << " --duration " << config.duration_s
-            << " --heading " << (config.heading_enabled ? "on" : "off") << "  (selection "
+            << " --heading " << (config.heading_enabled ? "on" : "off") << " --latency-frames "
+            << config.latency_frames
+            << (config.compensate_latency ? "" : " --no-latency-compensation") << "  (selection "
             << r.selection << " at " << config.select_at_s << " s)\n\n"
             << closed_loop::table(r);
   if (!csv_file.empty()) {

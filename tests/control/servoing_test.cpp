@@ -65,6 +65,42 @@ TEST(Servoing, DerivativeIsTheChangeSinceTheLastFrameWithATarget) {
   EXPECT_DOUBLE_EQ(t.derr_v_px, -5);
 }
 
+// The frame was taken with the platform at (125, 156) while the loop has already commanded
+// (130, 160): the target seen right of and below the centre by exactly the shift those commands
+// will make is where the platform is already going, and nothing more is commanded.
+TEST(Servoing, CommandsTheFrameDoesNotShowYetAreTakenOffTheError) {
+  auto set = defaults();
+  const ServoConfig cfg;
+  const double tilt_rad = cfg.tilt_min_rad + 156 * cfg.tilt_rad_per_cnt;  // 43.4 deg down
+  EXPECT_NEAR(tilt_rad * 180 / 3.14159265358979323846, 43.41, 0.01);
+  const double du_px = 5 * cfg.pan_px_per_cnt * std::cos(tilt_rad);  // 30.7 px
+  const double dv_px = 4 * cfg.tilt_px_per_cnt;                      // 22.6 px
+  Servoing s(*set, cfg, 130, 160);
+  const ServoTick t = s.tick(Px{320 + du_px, 240 + dv_px}, 0, Px{125, 156});
+  EXPECT_NEAR(t.unseen_u_px, -du_px, 1e-9);
+  EXPECT_NEAR(t.unseen_v_px, -dv_px, 1e-9);
+  EXPECT_NEAR(t.err_u_px, 0, 1e-9);
+  EXPECT_NEAR(t.err_v_px, 0, 1e-9);
+  EXPECT_NEAR(t.pan_move_cnt, 0, 1e-9);
+  EXPECT_NEAR(t.tilt_move_cnt, 0, 1e-9);
+  // The derivative is the image's motion, not the jump of the unseen shift.
+  const ServoTick n = s.tick(Px{322 + du_px, 239 + dv_px}, 0, Px{130, 160});
+  EXPECT_DOUBLE_EQ(n.unseen_u_px, 0);
+  EXPECT_NEAR(n.derr_u_px, 2, 1e-9);
+  EXPECT_NEAR(n.derr_v_px, -1, 1e-9);
+  // Without the report the same frame is acted on as it is seen.
+  Servoing late(*set, cfg, 130, 160);
+  const ServoTick a = late.tick(Px{320 + du_px, 240 + dv_px}, 0);
+  EXPECT_GT(a.pan_move_cnt, 0.5);
+  EXPECT_GT(a.tilt_move_cnt, 0.5);
+  // Reported commands equal to the last ones (the lock-step case) change nothing.
+  Servoing lock(*set, cfg, 130, 160);
+  const ServoTick b = lock.tick(Px{320 + du_px, 240 + dv_px}, 0, Px{130, 160});
+  EXPECT_DOUBLE_EQ(b.err_u_px, a.err_u_px);
+  EXPECT_DOUBLE_EQ(b.pan_move_cnt, a.pan_move_cnt);
+  EXPECT_DOUBLE_EQ(b.tilt_move_cnt, a.tilt_move_cnt);
+}
+
 TEST(Servoing, LostTargetHoldsEverythingAndRestartsTheDerivative) {
   auto set = defaults();
   ServoConfig cfg;

@@ -65,6 +65,7 @@ struct InProcessAgent::State {
   std::vector<std::uint8_t> jpeg;
   std::uint64_t frame_sequence = 0;
   Clock::time_point next_thumbnail;
+  std::uint64_t thumbnail_generation = 0;  // bumped by apply_thumbnails (io thread only)
   Clock::time_point next_state;
   // any thread:
   mutable std::mutex mutex;
@@ -117,6 +118,9 @@ struct InProcessAgent::State {
 
   /// (Re)encodes the picture for the current settings and restarts the thumbnail timer.
   void apply_thumbnails() {
+    // A wait that already completed is not cancelled: its handler still runs, and must not
+    // start a second chain (or one at rate 0) beside the new settings.
+    ++thumbnail_generation;
     thumbnail_timer.cancel();
     const protocol::CameraDesc* c = camera(options.thumbnails.camera);
     if (!c || options.thumbnails.rate_hz <= 0) return;
@@ -139,18 +143,19 @@ struct InProcessAgent::State {
         std::chrono::duration<double>(1.0 / options.thumbnails.rate_hz));
     next_thumbnail += period;
     thumbnail_timer.expires_at(next_thumbnail);
-    thumbnail_timer.async_wait([this](const boost::system::error_code& error) {
-      if (error || !link) return;
-      info.frame_sequence = ++frame_sequence;
-      info.stamp_ns = static_cast<std::int64_t>(frame_sequence) * 50'000'000;
-      link->broadcast_transfer(protocol::ContentKind::thumbnail_jpeg,
-                               protocol::encode_thumbnail(info, jpeg));
-      {
-        std::lock_guard lock(mutex);
-        ++thumbnails_sent;
-      }
-      schedule_thumbnail();
-    });
+    thumbnail_timer.async_wait(
+        [this, generation = thumbnail_generation](const boost::system::error_code& error) {
+          if (error || !link || generation != thumbnail_generation) return;
+          info.frame_sequence = ++frame_sequence;
+          info.stamp_ns = static_cast<std::int64_t>(frame_sequence) * 50'000'000;
+          link->broadcast_transfer(protocol::ContentKind::thumbnail_jpeg,
+                                   protocol::encode_thumbnail(info, jpeg));
+          {
+            std::lock_guard lock(mutex);
+            ++thumbnails_sent;
+          }
+          schedule_thumbnail();
+        });
   }
 
   std::string on_command(const protocol::Command& c) {

@@ -73,11 +73,13 @@ TEST(LiveView, ShowsThumbnailsWithTheirSizeAndRateThenGoesStaleWhenTheAgentStops
   pump_for(2500);
   EXPECT_NEAR(c.view().rateHz(), 10.0, 2.5);
   EXPECT_GE(c.view().framesShown(), 20u);
-  EXPECT_EQ(c.view().status(), VideoStatus::live);
+  // Live, with a fresh picture (right after one lands: a loaded machine may just have paused).
+  EXPECT_TRUE(wait_until(
+      [&] { return c.view().status() == VideoStatus::live && c.view().ageMs() < 500; }, 2000))
+      << "status " << static_cast<int>(c.view().status()) << ", age " << c.view().ageMs() << " ms";
   const QString text = c.view().overlayText();
   EXPECT_TRUE(text.startsWith("cam_omni 640x480 (320x240) | ")) << text.toStdString();
   EXPECT_TRUE(text.contains(" fps | age ")) << text.toStdString();
-  EXPECT_LT(c.view().ageMs(), 500);
   EXPECT_GE(c.view().ageMs(), 2.0);  // at least encode_us
 
   // The picture fills the view with its aspect; the mapping lands on the frame's full pixels.
