@@ -65,12 +65,14 @@ const Sequence& sequence(bool whole_frame = false) {
   return whole_frame ? whole : target;
 }
 
-void track_frame(benchmark::State& st, bool whole_frame) {
-  const Sequence& seq = sequence(whole_frame);
+// Selects a 120x100 box around centres[0] in frames[0], then tracks the frames round and
+// round, timing each track() call; counters: inlier features and the worst centre error.
+void track_frames(benchmark::State& st, const std::vector<cv::Mat>& frames,
+                  const std::vector<cv::Point2d>& centres) {
   FrameRing ring(2);
-  ring.push(seq.frames[0], 0, 0);
+  ring.push(frames[0], 0, 0);
   Tracker tracker;
-  const Selection sel = tracker.select(ring, testing::box_at(seq.centres[0], 120, 100), 0);
+  const Selection sel = tracker.select(ring, testing::box_at(centres[0], 120, 100), 0);
   if (!sel.accepted) {
     st.SkipWithError(sel.reason.c_str());
     return;
@@ -79,23 +81,27 @@ void track_frame(benchmark::State& st, bool whole_frame) {
   double features = 0, worst_px = 0;
   FrameTimer timer;
   for (auto _ : st) {
-    const int k = static_cast<int>(id % Sequence::kFrames);
+    const std::size_t k = id % frames.size();
     timer.start();
-    const TrackResult r =
-        tracker.track(seq.frames[k], static_cast<std::int64_t>(id) * kFrameNs, id);
+    const TrackResult r = tracker.track(frames[k], static_cast<std::int64_t>(id) * kFrameNs, id);
     timer.stop();
     if (r.state != TrackState::tracking) {
       st.SkipWithError(r.reason.c_str());
       return;
     }
     features += r.features;
-    worst_px = std::max(
-        worst_px, std::hypot(r.centre_px.x - seq.centres[k].x, r.centre_px.y - seq.centres[k].y));
+    worst_px =
+        std::max(worst_px, std::hypot(r.centre_px.x - centres[k].x, r.centre_px.y - centres[k].y));
     ++id;
   }
   st.counters["features"] = features / std::max<double>(1, st.iterations());
   st.counters["worst_err_px"] = worst_px;
   timer.report(st);
+}
+
+void track_frame(benchmark::State& st, bool whole_frame) {
+  const Sequence& seq = sequence(whole_frame);
+  track_frames(st, seq.frames, seq.centres);
 }
 BENCHMARK_CAPTURE(track_frame, target_over_background, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(track_frame, whole_frame_100_features, true)->Unit(benchmark::kMillisecond);
@@ -130,34 +136,7 @@ void track_frame_aerial(benchmark::State& st) {
     const cv::Vec3d c = H * cv::Vec3d(spot.x, spot.y, 1);
     centres.emplace_back(c[0], c[1]);
   }
-  FrameRing ring(2);
-  ring.push(frames[0], 0, 0);
-  Tracker tracker;
-  const Selection sel = tracker.select(ring, testing::box_at(centres[0], 120, 100), 0);
-  if (!sel.accepted) {
-    st.SkipWithError(sel.reason.c_str());
-    return;
-  }
-  std::uint64_t id = 1;
-  double features = 0, worst_px = 0;
-  FrameTimer timer;
-  for (auto _ : st) {
-    const int k = static_cast<int>(id % kFrames);
-    timer.start();
-    const TrackResult r = tracker.track(frames[k], static_cast<std::int64_t>(id) * kFrameNs, id);
-    timer.stop();
-    if (r.state != TrackState::tracking) {
-      st.SkipWithError(r.reason.c_str());
-      return;
-    }
-    features += r.features;
-    worst_px =
-        std::max(worst_px, std::hypot(r.centre_px.x - centres[k].x, r.centre_px.y - centres[k].y));
-    ++id;
-  }
-  st.counters["features"] = features / std::max<double>(1, st.iterations());
-  st.counters["worst_err_px"] = worst_px;
-  timer.report(st);
+  track_frames(st, frames, centres);
 }
 BENCHMARK(track_frame_aerial)->Unit(benchmark::kMillisecond);
 
