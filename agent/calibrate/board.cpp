@@ -44,18 +44,21 @@ std::vector<cv::Point3d> object_points(const Board& board) {
   return p;
 }
 
+protocol::Result<cv::Mat, std::string> grey_of(const cv::Mat& image) {
+  if (image.channels() == 1) return image;
+  if (image.channels() != 3) return std::string("expected a grey or BGR image");
+  cv::Mat grey;
+  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+
 protocol::Result<std::vector<cv::Point2d>, std::string> find_board(const cv::Mat& image,
                                                                    const Board& board) {
   const std::string size = std::to_string(board.cols) + "x" + std::to_string(board.rows);
   if (image.empty()) return std::string("empty image");
-  cv::Mat grey;
-  if (image.channels() == 3) {
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  } else if (image.channels() == 1) {
-    grey = image;
-  } else {
-    return std::string("expected a grey or BGR image");
-  }
+  auto grey_or = grey_of(image);
+  if (!grey_or.ok()) return grey_or.error();
+  const cv::Mat& grey = grey_or.value();
   const cv::Size pattern(board.cols, board.rows);
   std::vector<cv::Point2f> c;
   // The sector-based detector: it copes with the strong, non-uniform scale of omni images where

@@ -32,6 +32,10 @@ struct Board {
 /// says what was wrong: "--board '9-6': expected COLSxROWS (inner corners), e.g. 9x6".
 protocol::Result<Board, std::string> parse_board(const std::string& spec, double square_m);
 
+/// A calibration image as grey: CV_8UC1 as it is (shared), CV_8UC3 (BGR) converted; anything
+/// else: "expected a grey or BGR image".
+protocol::Result<cv::Mat, std::string> grey_of(const cv::Mat& image);
+
 /// The corners in the board frame, metres, in findChessboardCorners' order.
 std::vector<cv::Point3d> object_points(const Board& board);
 

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "calibrate/board.h"
 #include "geometry/frames.h"
 
 namespace vireo::calibrate {
@@ -107,16 +108,10 @@ protocol::Result<MirrorCircles, std::string> find_mirror_circles(const cv::Mat& 
   if (image.empty() || image.cols < 16 || image.rows < 16) {
     return std::string("omni-mask: image empty or smaller than 16x16");
   }
-  cv::Mat grey;
-  if (image.channels() == 3) {
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  } else if (image.channels() == 1) {
-    grey = image;
-  } else {
-    return std::string("omni-mask: expected a grey or BGR image");
-  }
+  const auto grey = grey_of(image);
+  if (!grey.ok()) return std::string("omni-mask: ") + grey.error();
   cv::Mat f;
-  grey.convertTo(f, CV_32F);
+  grey.value().convertTo(f, CV_32F);
   cv::GaussianBlur(f, f, cv::Size(), o.blur_sigma_px);
 
   // Dark level: the 2nd percentile; bright level: the median of what is clearly brighter.

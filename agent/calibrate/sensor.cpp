@@ -8,31 +8,36 @@
 
 namespace vireo::calibrate {
 
-io::CameraInfo omni_camera_info(const camera::OmniCamera& c, const SensorExtras& extras) {
+namespace {
+
+// What every calibrated camera's sensor.yaml shares: size, rate, pose and comment.
+template <class Camera>
+io::CameraInfo camera_info(const Camera& c, const SensorExtras& extras) {
   io::CameraInfo info;
-  info.name = "cam_omni";
-  info.model = io::CameraInfo::Model::omni;
   info.width = c.width;
   info.height = c.height;
   info.rate_hz = extras.rate_hz;
   info.body_T_sensor = extras.body_T_sensor;
-  info.intrinsics = {c.xi, c.fu, c.fv, c.cu, c.cv};
   info.distortion_coefficients = {c.k1, c.k2, c.p1, c.p2};
   info.comment = extras.comment;
   return info;
 }
 
+}  // namespace
+
+io::CameraInfo omni_camera_info(const camera::OmniCamera& c, const SensorExtras& extras) {
+  io::CameraInfo info = camera_info(c, extras);
+  info.name = "cam_omni";
+  info.model = io::CameraInfo::Model::omni;
+  info.intrinsics = {c.xi, c.fu, c.fv, c.cu, c.cv};
+  return info;
+}
+
 io::CameraInfo pinhole_camera_info(const camera::PinholeCamera& c, const SensorExtras& extras) {
-  io::CameraInfo info;
+  io::CameraInfo info = camera_info(c, extras);
   info.name = "cam";
   info.model = io::CameraInfo::Model::pinhole;
-  info.width = c.width;
-  info.height = c.height;
-  info.rate_hz = extras.rate_hz;
-  info.body_T_sensor = extras.body_T_sensor;
   info.intrinsics = {c.fu, c.fv, c.cu, c.cv};
-  info.distortion_coefficients = {c.k1, c.k2, c.p1, c.p2};
-  info.comment = extras.comment;
   return info;
 }
 
