@@ -58,6 +58,7 @@ GroundStation::GroundStation(const link::Endpoint& agent, const Key& key) {
       } else if (const auto* t = std::get_if<TrackingState>(&in.message)) {
         std::lock_guard lock(mutex_);
         tracking_.push_back(*t);
+        changed_.notify_all();
       }
     };
     link_->on_transfer = [this](const link::Endpoint&, Transfer t) {

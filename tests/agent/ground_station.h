@@ -72,6 +72,20 @@ class GroundStation {
     }
   }
 
+  /// Waits for a TrackingState (any received so far counts) that satisfies `pred`; the first.
+  template <class P>
+  std::optional<protocol::TrackingState> wait_tracking_state(
+      P pred, std::chrono::milliseconds timeout) const {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::unique_lock lock(mutex_);
+    while (true) {
+      for (const protocol::TrackingState& s : tracking_) {
+        if (pred(s)) return s;
+      }
+      if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) return std::nullopt;
+    }
+  }
+
   /// Every VehicleState received, in arrival order.
   std::vector<protocol::VehicleState> vehicle_states() const;
   /// Every TrackingState received, in arrival order.

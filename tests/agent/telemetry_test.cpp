@@ -296,13 +296,9 @@ TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
   };
   // The operator looks at a tracking-camera thumbnail once the loop is running (its idle states
   // come in): before that a selection is rightly refused, "no frame of cam_track yet".
-  std::optional<std::uint64_t> loop_frame;
-  for (int k = 0; k < 250 && !loop_frame; ++k) {
-    std::this_thread::sleep_for(20ms);
-    const auto states = gs_->tracking_states();
-    if (!states.empty()) loop_frame = states.back().frame_sequence;
-  }
-  ASSERT_TRUE(loop_frame.has_value()) << agent_->stderr_text();
+  const auto running = gs_->wait_tracking_state([](const auto&) { return true; }, 5s);
+  ASSERT_TRUE(running.has_value()) << agent_->stderr_text();
+  const std::uint64_t loop_frame = running->frame_sequence;
   ASSERT_EQ(command(CommandKind::set_thumbnails,
                     protocol::encode_struct(protocol::SetThumbnails{"cam_track", 320, 70, 10}))
                 .status,
@@ -312,7 +308,7 @@ TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
     std::this_thread::sleep_for(20ms);
     for (const auto& bytes : gs_->thumbnails()) {
       auto t = protocol::decode_thumbnail(bytes);
-      if (t.ok() && t->info.camera == "cam_track" && t->info.frame_sequence >= *loop_frame) {
+      if (t.ok() && t->info.camera == "cam_track" && t->info.frame_sequence >= loop_frame) {
         seen = *t;
       }
     }
@@ -339,13 +335,8 @@ TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
   // Whether the closed loop then keeps the mark is the agent's and closed-loop tests' part, in
   // lock-step: here the agent runs in real time on a CI machine shared with other tests, where
   // a starved loop's latency can shake the platform off the mark.
-  std::optional<protocol::TrackingState> tracked;
-  for (int k = 0; k < 150 && !tracked; ++k) {
-    std::this_thread::sleep_for(20ms);
-    for (const auto& st : gs_->tracking_states()) {
-      if (st.state == 1 && st.frame_sequence > sel.frame_sequence) tracked = st;
-    }
-  }
+  const auto tracked = gs_->wait_tracking_state(
+      [&](const auto& st) { return st.state == 1 && st.frame_sequence > sel.frame_sequence; }, 3s);
   ASSERT_TRUE(tracked.has_value()) << state_trace(gs_->tracking_states()) << "agent:\n"
                                    << agent_->stderr_text();
   EXPECT_GT(tracked->features, 5);
@@ -366,13 +357,8 @@ TEST_F(Telemetry, TemplateSelectionTracksAndReleases) {
   const std::uint64_t released_after = gs_->tracking_states().back().frame_sequence;
   EXPECT_EQ(command(CommandKind::release_template, {}).reason, "release_template: no template");
   // The loop's next states are idle.
-  std::optional<protocol::TrackingState> after;
-  for (int k = 0; k < 150 && !after; ++k) {
-    std::this_thread::sleep_for(20ms);
-    for (const auto& st : gs_->tracking_states()) {
-      if (st.frame_sequence > released_after + 1) after = st;
-    }
-  }
+  const auto after = gs_->wait_tracking_state(
+      [&](const auto& st) { return st.frame_sequence > released_after + 1; }, 3s);
   ASSERT_TRUE(after.has_value());
   EXPECT_EQ(after->state, 0) << after->reason;  // idle
 }
