@@ -53,7 +53,8 @@ protocol::Result<cv::Mat, std::string> grey_of(const cv::Mat& image) {
 }
 
 protocol::Result<std::vector<cv::Point2d>, std::string> find_board(const cv::Mat& image,
-                                                                   const Board& board) {
+                                                                   const Board& board,
+                                                                   Refinement refinement) {
   const std::string size = std::to_string(board.cols) + "x" + std::to_string(board.rows);
   if (image.empty()) return std::string("empty image");
   auto grey_or = grey_of(image);
@@ -69,7 +70,16 @@ protocol::Result<std::vector<cv::Point2d>, std::string> find_board(const cv::Mat
       static_cast<int>(c.size()) != board.corners()) {
     return "board " + size + " not found";
   }
-  // The refinement window must stay inside a square: a third of the closest corner spacing.
+  std::vector<cv::Point2d> out(c.begin(), c.end());
+  if (refinement == Refinement::subpix) out = refine_corners(grey, board, out);
+  return out;
+}
+
+std::vector<cv::Point2d> refine_corners(const cv::Mat& image, const Board& board,
+                                        const std::vector<cv::Point2d>& corners) {
+  std::vector<cv::Point2f> c(corners.begin(), corners.end());
+  auto grey = grey_of(image);
+  if (!grey.ok() || static_cast<int>(c.size()) != board.corners()) return corners;
   double spacing = 1e9;
   for (int j = 0; j < board.rows; ++j) {
     for (int i = 0; i + 1 < board.cols; ++i) {
@@ -82,10 +92,9 @@ protocol::Result<std::vector<cv::Point2d>, std::string> find_board(const cv::Mat
     }
   }
   const int win = std::clamp(static_cast<int>(spacing / 3), 2, 11);
-  cv::cornerSubPix(grey, c, cv::Size(win, win), cv::Size(-1, -1),
+  cv::cornerSubPix(grey.value(), c, cv::Size(win, win), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-3));
-  std::vector<cv::Point2d> out(c.begin(), c.end());
-  return out;
+  return std::vector<cv::Point2d>(c.begin(), c.end());
 }
 
 }  // namespace vireo::calibrate

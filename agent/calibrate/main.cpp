@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,22 @@ struct Common {
   double rate_hz = 0;
   std::string body_T_sensor;
   bool estimate_distortion = true;
+  std::string refine = "subpix";  ///< subpix | detector | auto (calibrate/board.h)
 };
+
+// The corner sets to calibrate with, as --refine asks: both for auto (the lower RMS is kept).
+protocol::Result<std::vector<calibrate::Refinement>, std::string> refinements(
+    const std::string& refine) {
+  using R = calibrate::Refinement;
+  if (refine == "auto") return std::vector<R>{R::detector, R::subpix};
+  if (refine == "detector") return std::vector<R>{R::detector};
+  if (refine == "subpix") return std::vector<R>{R::subpix};
+  return "--refine '" + refine + "': expected auto, detector or subpix";
+}
+
+const char* refinement_name(calibrate::Refinement r) {
+  return r == calibrate::Refinement::detector ? "detector's corners" : "cornerSubPix";
+}
 
 void add_common(CLI::App* cmd, Common& c) {
   cmd->add_option("--board", c.board_spec, "inner corners COLSxROWS, e.g. 9x6")->required();
@@ -70,12 +86,21 @@ void add_common(CLI::App* cmd, Common& c) {
                   "body_T_sensor: 16 numbers (4x4 row-major) or x,y,z metres (default identity)");
   cmd->add_flag("!--no-distortion", c.estimate_distortion,
                 "fix k1 = k2 = p1 = p2 = 0 instead of estimating them");
+  cmd->add_option("--refine", c.refine,
+                  "corners: subpix (default: the detector's, then cornerSubPix), detector (as "
+                  "findChessboardCornersSB gives them) or auto (calibrate with both, keep the "
+                  "lower RMS; docs/calibration.md)");
 }
 
 // Finds the board in each file; names every image where it is not found.
 struct Detected {
-  std::vector<calibrate::View> views;
+  std::vector<calibrate::View> views;   ///< the detector's corners; empty where not found
+  std::vector<calibrate::View> subpix;  ///< the same refined by cornerSubPix
   cv::Size size;
+
+  const std::vector<calibrate::View>& of(calibrate::Refinement r) const {
+    return r == calibrate::Refinement::detector ? views : subpix;
+  }
 };
 
 protocol::Result<Detected, std::string> detect(const std::vector<std::string>& files,
@@ -90,12 +115,14 @@ protocol::Result<Detected, std::string> detect(const std::vector<std::string>& f
              ", the other images are " + std::to_string(d.size.width) + "x" +
              std::to_string(d.size.height);
     }
-    auto corners = calibrate::find_board(*img, board);
+    auto corners = calibrate::find_board(*img, board, calibrate::Refinement::detector);
     if (!corners) {
       if (report) std::printf("rejected %s: %s\n", f.c_str(), corners.error().c_str());
       d.views.push_back({f, {}});
+      d.subpix.push_back({f, {}});
     } else {
       d.views.push_back({f, *corners});
+      d.subpix.push_back({f, calibrate::refine_corners(*img, board, *corners)});
     }
   }
   return d;
@@ -117,27 +144,40 @@ int run_omni(const Common& c, const std::vector<std::string>& images, const std:
   if (!board) return fail(board.error());
   calibrate::SensorExtras extras;
   if (const std::string why = read_extras(c, extras); !why.empty()) return fail(why);
+  auto which = refinements(c.refine);
+  if (!which) return fail(which.error());
   auto det = detect(images, *board, true);
   if (!det) return fail(det.error());
-  std::vector<calibrate::View> good;
-  for (auto& v : det->views) {
-    if (!v.corners.empty()) good.push_back(v);
-  }
   calibrate::OmniOptions o;
   o.mirror_reversed = mirror_reversed;
   o.estimate_distortion = c.estimate_distortion;
-  auto cal = calibrate::calibrate_omni(good, *board, det->size, o);
-  if (!cal) return fail(cal.error(), 1);
+  std::optional<calibrate::OmniCalibration> cal;
+  calibrate::Refinement kept = which->front();
+  for (const calibrate::Refinement r : *which) {
+    std::vector<calibrate::View> good;
+    for (const auto& v : det->of(r)) {
+      if (!v.corners.empty()) good.push_back(v);
+    }
+    auto attempt = calibrate::calibrate_omni(good, *board, det->size, o);
+    if (!attempt) return fail(attempt.error(), 1);
+    if (which->size() > 1) {
+      std::printf("  with the %s: RMS %.4f px\n", refinement_name(r), attempt->rms_px);
+    }
+    if (!cal || attempt->rms_px < cal->rms_px) {
+      cal = std::move(*attempt);
+      kept = r;
+    }
+  }
   for (const std::string& r : cal->rejected) std::printf("rejected %s\n", r.c_str());
   const camera::OmniCamera& m = cal->camera;
-  std::printf("omni: %zu of %zu images used, RMS reprojection error %.4f px\n", cal->used.size(),
-              images.size(), cal->rms_px);
+  std::printf("omni: %zu of %zu images used, RMS reprojection error %.4f px (%s)\n",
+              cal->used.size(), images.size(), cal->rms_px, refinement_name(kept));
   std::printf("  xi %.6f  fu %.4f  fv %.4f  cu %.4f  cv %.4f  (%s)\n", m.xi, m.fu, m.fv, m.cu, m.cv,
               mirror_reversed ? "mirror-reversed: fv < 0, Vireo's right-handed frame"
                               : "as cv::omnidir: fv > 0");
   std::printf("  k1 %.6g  k2 %.6g  p1 %.6g  p2 %.6g\n", m.k1, m.k2, m.p1, m.p2);
   extras.comment = "vireo-calibrate omni: " + std::to_string(cal->used.size()) + " images, RMS " +
-                   std::to_string(cal->rms_px) + " px";
+                   std::to_string(cal->rms_px) + " px, " + refinement_name(kept);
   const std::string text = calibrate::sensor_yaml_text(calibrate::omni_camera_info(m, extras));
   if (!write_text(output, text)) return fail(output + ": cannot write");
   if (c.rate_hz <= 0) {
@@ -188,12 +228,13 @@ int run_stereo(const Common& c, const std::vector<std::string>& left,
   }
   calibrate::SensorExtras extras;
   if (const std::string why = read_extras(c, extras); !why.empty()) return fail(why);
+  auto which = refinements(c.refine);
+  if (!which) return fail(which.error());
   auto l = detect(left, *board, true);
   if (!l) return fail(l.error());
   auto r = detect(right, *board, true);
   if (!r) return fail(r.error());
   if (l->size != r->size) return fail("the left and right images differ in size");
-  std::vector<calibrate::StereoView> pairs;
   for (std::size_t i = 0; i < left.size(); ++i) {
     const calibrate::View& a = l->views[i];
     const calibrate::View& b = r->views[i];
@@ -202,18 +243,34 @@ int run_stereo(const Common& c, const std::vector<std::string>& left,
                   a.corners.empty() && b.corners.empty() ? "either image"
                   : a.corners.empty()                    ? "the left image"
                                                          : "the right image");
-      continue;
     }
-    pairs.push_back({a, b});
   }
   calibrate::StereoOptions o;
   o.estimate_distortion = c.estimate_distortion;
-  auto cal = calibrate::calibrate_stereo(pairs, *board, l->size, o);
-  if (!cal) return fail(cal.error(), 1);
+  std::optional<calibrate::StereoCalibration> cal;
+  calibrate::Refinement kept = which->front();
+  for (const calibrate::Refinement k : *which) {
+    std::vector<calibrate::StereoView> pairs;
+    for (std::size_t i = 0; i < left.size(); ++i) {
+      const calibrate::View& a = l->of(k)[i];
+      const calibrate::View& b = r->of(k)[i];
+      if (!a.corners.empty() && !b.corners.empty()) pairs.push_back({a, b});
+    }
+    auto attempt = calibrate::calibrate_stereo(pairs, *board, l->size, o);
+    if (!attempt) return fail(attempt.error(), 1);
+    if (which->size() > 1) {
+      std::printf("  with the %s: RMS %.4f px\n", refinement_name(k), attempt->rms_px);
+    }
+    if (!cal || attempt->rms_px < cal->rms_px) {
+      cal = std::move(*attempt);
+      kept = k;
+    }
+  }
   std::printf(
       "stereo: %zu of %zu pairs used, RMS reprojection error %.4f px (left alone %.4f, "
-      "right alone %.4f)\n",
-      cal->used.size(), left.size(), cal->rms_px, cal->left_rms_px, cal->right_rms_px);
+      "right alone %.4f; %s)\n",
+      cal->used.size(), left.size(), cal->rms_px, cal->left_rms_px, cal->right_rms_px,
+      refinement_name(kept));
   const Eigen::Vector3d t = cal->left_T_right.translation();
   std::printf("  baseline %.5f m, right camera at (%.5f, %.5f, %.5f) m in the left frame\n",
               cal->baseline_m, t.x(), t.y(), t.z());

@@ -39,7 +39,7 @@ struct OdometryConfig {
   /// steps of reseed_turn_step_deg up to reseed_turn_steps each way; the most matches win. Low
   /// down the image moves fastest (speed / height), and a turn or gust that starts puts the
   /// constant-velocity prediction 15-35 px off (docs/stereo.md, issue 13).
-  bool reseed_search = false;
+  bool reseed_search = true;
   double reseed_turn_step_deg = 3;
   int reseed_turn_steps = 4;
   double min_shift_response = 0.02;  ///< phase-correlation peak below this: no correction
@@ -55,16 +55,15 @@ struct OdometryConfig {
   bool refine_icp = true;
   IcpConfig icp;
 
-  /// The settings for low height over sparse texture (issue 13, docs/stereo.md): 700 corners in
-  /// 5-px cells, the corner threshold capped at the median cell maximum, the re-seeded temporal
-  /// search. Not yet the default: it
-  /// changes StereoSurvey.DropoutsKeepTheLastGoodKeyframe's ratio (see docs/stereo.md).
-  static OdometryConfig low_texture() {
+  /// The settings before issue 13: 300 corners in 8-px cells, an uncapped threshold, no
+  /// re-seeded search. They lose motion low over sparse texture (docs/stereo.md); kept to
+  /// reproduce that and for the dropout test, where sparse corners make the keyframe matter.
+  static OdometryConfig sparse_corners() {
     OdometryConfig c;
-    c.height.corners.max_corners = 700;
-    c.height.corners.cell_px = 5;
-    c.height.corners.median_cap = 1.0;
-    c.reseed_search = true;
+    c.height.corners.max_corners = 300;
+    c.height.corners.cell_px = 8;
+    c.height.corners.median_cap = 0;
+    c.reseed_search = false;
     return c;
   }
 };

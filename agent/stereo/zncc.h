@@ -46,14 +46,15 @@ struct Features {
 };
 
 struct CornerConfig {
-  int max_corners = 300;  ///< low_texture(): 700 (issue 13)
-  int cell_px = 8;  ///< at most one corner per cell of this size (spreads them over the image)
+  /// 700 in 5-px cells: low over sparse grass, 300 in 8-px cells left too few on the texture
+  /// (issue 13, docs/stereo.md); OdometryConfig::sparse_corners() has the old settings.
+  int max_corners = 700;
+  int cell_px = 5;  ///< at most one corner per cell of this size (spreads them over the image)
   double quality_level = 0.001;  ///< of the strongest Harris response (low: dim grass
                                  ///< beside a bright road must still give corners)
   /// The threshold is at most this times the median of the cells' strongest responses (0 = no
-  /// cap, the default; low_texture(): 1), so that one bright mark in view does not lift it over
-  /// a sparse field's corners.
-  double median_cap = 0;
+  /// cap), so that one bright mark in view does not lift it over a sparse field's corners.
+  double median_cap = 1;
   double harris_k = 0.04;
   int patch_radius = 4;          ///< 9x9 ZNCC patches; at most 20
   float min_patch_sigma = 3.0f;  ///< grey levels; flatter patches are not matched

@@ -93,11 +93,9 @@ void height(benchmark::State& st) {
   st.counters["valid_fraction"] = static_cast<double>(valid) / std::max<std::size_t>(1, n);
 }
 
-void height_and_motion(benchmark::State& st, bool icp) {
+void height_and_motion(benchmark::State& st, const OdometryConfig& c) {
   const Flight& f = flight();
   if (f.pairs.empty()) return st.SkipWithError("no frames");
-  OdometryConfig c;
-  c.refine_icp = icp;
   StereoOdometry odo(*f.rig, c);
   std::size_t i = 0, valid = 0, n = 0;
   FrameTimer timer;
@@ -135,8 +133,17 @@ void stage_corners(benchmark::State& st) {
 
 BENCHMARK(stage_corners)->Unit(benchmark::kMillisecond);
 BENCHMARK(height)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(height_and_motion, icp, true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(height_and_motion, correspondences_only, false)->Unit(benchmark::kMillisecond);
+OdometryConfig without_icp() {
+  OdometryConfig c;
+  c.refine_icp = false;
+  return c;
+}
+
+BENCHMARK_CAPTURE(height_and_motion, icp, OdometryConfig{})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(height_and_motion, correspondences_only, without_icp())
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(height_and_motion, sparse_corners, OdometryConfig::sparse_corners())
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace vireo::stereo

@@ -16,3 +16,12 @@ vireo_test(vireo-test-calibrate-tool SOURCES tool_test.cpp
 target_compile_definitions(vireo-test-calibrate-tool PRIVATE
   VIREO_CALIBRATE_PATH="$<TARGET_FILE:vireo-calibrate>")
 add_dependencies(vireo-test-calibrate-tool vireo-calibrate)
+
+# Corner refinement on real photographs (OpenCV's left/right calibration set, opencv-doc).
+find_package(OpenCV 4 REQUIRED COMPONENTS calib3d ccalib imgcodecs)
+vireo_test(vireo-test-calibrate-real SOURCES real_images_test.cpp
+  DEPS vireo::calibrate opencv_calib3d opencv_ccalib opencv_imgcodecs LABELS unit)
+target_compile_definitions(vireo-test-calibrate-real PRIVATE
+  VIREO_OPENCV_DOC_DATA="/usr/share/doc/opencv-doc/examples/data"
+  VIREO_CALIBRATE_PATH="$<TARGET_FILE:vireo-calibrate>")
+add_dependencies(vireo-test-calibrate-real vireo-calibrate)

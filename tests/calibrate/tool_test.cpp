@@ -223,7 +223,7 @@ TEST(CalibrateTool, StereoWritesBothFilesAndRejectsIncompletePairs) {
   const geometry::Vec3 b = pr->camera.body_T_sensor.translation();
   EXPECT_NEAR(b.x(), 0.1, 0.002);
   EXPECT_NEAR(b.y(), 0, 0.002);
-  EXPECT_NEAR(pl->camera.pinhole().fu, cam.fu, 0.01 * cam.fu);
+  EXPECT_NEAR(pl->camera.pinhole().fu, cam.fu, 0.01 * cam.fu) << r.output;
 }
 
 }  // namespace

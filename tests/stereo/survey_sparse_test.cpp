@@ -2,8 +2,9 @@
 // flight goes down to 2 m over fields whose fine detail has a quarter of its usual contrast, so
 // the image moves fastest where the fewest corners are. Bars: motion valid on >= 98 % of the
 // pairs, end drift <= 1 % of the path, height RMSE <= 0.5 % of the mean height. With the
-// default OdometryConfig (the estimator before issue 13) it fails: 98.3 % valid, 6.3 % drift,
-// 0.57 % height RMSE.
+// settings before issue 13 (OdometryConfig::sparse_corners()) it fails: 98.3 % valid, 6.3 %
+// drift, 0.57 % height RMSE; the defaults meet them. The same flight through the agent:
+// tests/agent/sparse_stereo_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +18,7 @@ namespace {
 TEST(StereoSurveySparse, LowAltitudeOverSparseTextureMeetsTheBars) {
   auto s = io::load_scenario("stereo-survey-sparse", VIREO_SCENARIO_DIR);
   ASSERT_TRUE(s.ok()) << s.error();
-  const SurveyResult r = run_survey(*s, 60, 1, OdometryConfig::low_texture());
+  const SurveyResult r = run_survey(*s, 60, 1);
   std::cout << summary(r) << "\n";
   ASSERT_EQ(r.frames, 900);
   EXPECT_GT(r.distance_m, 40);  // it did fly

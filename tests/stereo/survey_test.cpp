@@ -41,22 +41,40 @@ TEST(StereoSurvey, First15sMeetTheBars) {
 
 // Dropouts: 3 black pairs in a row every 2 s (as when the texture runs out). The frames after
 // each one register against the last good keyframe, so the dropouts cost little drift; making
-// each lost frame the keyframe at its extrapolated pose (max_lost_frames_on_key = 0) costs twice
-// as much.
-TEST(StereoSurvey, DropoutsKeepTheLastGoodKeyframe) {
+// each lost frame the keyframe at its extrapolated pose (max_lost_frames_on_key = 0) costs more.
+struct DropoutRun {
+  SurveyResult kept, moved;
+};
+
+DropoutRun fly_with_dropouts(OdometryConfig config) {
   const auto dropout = [](int pair) { return pair > 15 && pair % 30 < 3; };
-  const SurveyResult kept = run_survey(survey(), 15, 1, {}, dropout);
-  OdometryConfig at_once;
-  at_once.max_lost_frames_on_key = 0;
-  const SurveyResult moved = run_survey(survey(), 15, 1, at_once, dropout);
-  std::cout << "kept: " << summary(kept) << "\nmoved: " << summary(moved) << "\n";
+  DropoutRun out;
+  out.kept = run_survey(survey(), 15, 1, config, dropout);
+  config.max_lost_frames_on_key = 0;
+  out.moved = run_survey(survey(), 15, 1, config, dropout);
+  std::cout << "kept: " << summary(out.kept) << "\nmoved: " << summary(out.moved) << "\n";
   int lost = 0;
-  for (const auto& row : kept.rows) lost += row.valid ? 0 : 1;
+  for (const auto& row : out.kept.rows) lost += row.valid ? 0 : 1;
   EXPECT_GE(lost, 21);  // the dropouts happened (7 of 3 pairs) and were flagged
-  EXPECT_LT(kept.end_drift_m, 0.02 * kept.distance_m);
-  EXPECT_LT(kept.yaw_rmse_rad, geometry::rad(1));
-  // Measured: 1.6 % against 3.3 % of the distance flown.
-  EXPECT_LT(kept.end_drift_m, 0.7 * moved.end_drift_m);
+  EXPECT_LT(out.kept.end_drift_m, 0.02 * out.kept.distance_m);
+  EXPECT_LT(out.kept.yaw_rmse_rad, geometry::rad(1));
+  return out;
+}
+
+// With sparse corners (the settings before issue 13) each keyframe is matched by few corners, so
+// where it sits decides the drift. Measured: 1.6 % against 3.3 % of the distance flown.
+TEST(StereoSurvey, DropoutsKeepTheLastGoodKeyframe) {
+  const DropoutRun r = fly_with_dropouts(OdometryConfig::sparse_corners());
+  EXPECT_LT(r.kept.end_drift_m, 0.7 * r.moved.end_drift_m);
+}
+
+// With the dense default corners either keyframe holds position (1.60 % against 1.75 %); keeping
+// the last good one shows in the heading: measured yaw RMSE 0.28 deg against 0.83 deg.
+TEST(StereoSurvey, DropoutsKeepTheLastGoodKeyframeWithTheDefaults) {
+  const DropoutRun r = fly_with_dropouts({});
+  EXPECT_LE(r.kept.end_drift_m, r.moved.end_drift_m);
+  EXPECT_LT(r.kept.yaw_rmse_rad, 0.5 * r.moved.yaw_rmse_rad);
+  EXPECT_GE(r.kept.valid, r.moved.valid);
 }
 
 }  // namespace

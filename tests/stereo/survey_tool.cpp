@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
       csv = value();
     } else if (a == "--quality") {
       config.height.corners.quality_level = std::stod(value());
-    } else if (a == "--low-texture") {
-      config = stereo::OdometryConfig::low_texture();
+    } else if (a == "--sparse-corners") {
+      config = stereo::OdometryConfig::sparse_corners();
     } else if (a == "--dropouts") {
       dropouts = true;
     } else if (a == "--median-cap") {
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
              "[--csv FILE] [--no-icp] [--frame-to-frame]\n"
              "  tuning: [--quality Q] [--max-corners N] [--cell PX] [--unique MARGIN] "
              "[--patch-sigma G]\n"
-             "          [--low-texture (first)] [--dropouts] [--median-cap K] [--[no-]reseed]\n"
+             "          [--sparse-corners (first)] [--dropouts] [--median-cap K] [--[no-]reseed]\n"
              "          [--temporal-zncc Z] [--search PX] [--wide PX] [--min-inliers N]\n";
       return a == "--help" ? 0 : 2;
     }
