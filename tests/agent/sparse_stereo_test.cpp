@@ -16,11 +16,11 @@ namespace {
 
 TEST(SparseStereoThroughTheAgent, LowAltitudeOverSparseTextureMeetsTheBars) {
   TempDir dir;
-  const RunResult run = run_agent(
-      {"--no-link", "--source", "sim", "--scenario", "stereo-survey-sparse", "--duration", "60",
-       "--speed", "max", "--record-dataset", (dir / "dataset").string(), "--estimates",
-       (dir / "estimates").string()},
-      std::chrono::minutes(10));
+  const RunResult run =
+      run_agent({"--no-link", "--source", "sim", "--scenario", "stereo-survey-sparse", "--duration",
+                 "60", "--speed", "max", "--record-dataset", (dir / "dataset").string(),
+                 "--estimates", (dir / "estimates").string()},
+                std::chrono::minutes(10));
   ASSERT_EQ(run.exit_code, 0) << run.err;
 
   const auto rows = score::read_stereo_csv((dir / "estimates" / "stereo.csv").string());

@@ -83,9 +83,10 @@ std::string run_tool(const std::string& args) {
 }
 
 void print(const char* what, const Figures& f) {
-  std::printf("%-28s %2d views: vireo-calibrate %.4f px, cv::omnidir %.4f px, "
-              "cv::calibrateCamera %.4f px RMS\n",
-              what, f.views, f.vireo_rms_px, f.omnidir_rms_px, f.pinhole_rms_px);
+  std::printf(
+      "%-28s %2d views: vireo-calibrate %.4f px, cv::omnidir %.4f px, "
+      "cv::calibrateCamera %.4f px RMS\n",
+      what, f.views, f.vireo_rms_px, f.omnidir_rms_px, f.pinhole_rms_px);
 }
 
 // The bar (vireo-calibrate no worse than cv::omnidir on the same corners and views), and which
@@ -147,8 +148,7 @@ TEST(CalibrateRealImages, TheToolKeepsTheCornersThatFitBetter) {
   const std::string bad_out = run_tool("omni --board 9x6 --square 0.025 --refine fancy -o " +
                                        (dir / "bad.yaml").string() + files);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.yaml"));
-  EXPECT_NE(bad_out.find("--refine 'fancy': expected auto, detector or subpix"),
-            std::string::npos)
+  EXPECT_NE(bad_out.find("--refine 'fancy': expected auto, detector or subpix"), std::string::npos)
       << bad_out;
   std::filesystem::remove_all(dir);
 }
