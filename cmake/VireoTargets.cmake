@@ -10,6 +10,14 @@ if(VIREO_SANITIZE)
                                                  -fno-sanitize-recover=undefined)
   target_link_options(vireo_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(VIREO_FUZZ)
+  # Coverage feedback comes from the code under test, not only from a target's own file: every
+  # Vireo library is built with the fuzzer's instrumentation (without its main), under ASan+UBSan.
+  target_compile_options(vireo_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                 -fno-sanitize-recover=undefined
+                                                 -fno-omit-frame-pointer)
+  target_link_options(vireo_options INTERFACE -fsanitize=address,undefined)
+endif()
 if(VIREO_TSAN)
   target_compile_options(vireo_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
   target_link_options(vireo_options INTERFACE -fsanitize=thread)

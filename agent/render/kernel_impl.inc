@@ -95,7 +95,11 @@ VI vi gather_bytes(const std::uint8_t* base, vi idx) {
   return (vi)_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), (__m256i)idx, 1);
 #else
   vi r;
-  for (int i = 0; i < VL; ++i) std::memcpy(&r[i], base + idx[i], 4);
+  for (int i = 0; i < VL; ++i) {
+    std::int32_t v;  // clang takes no address of a vector element
+    std::memcpy(&v, base + idx[i], 4);
+    r[i] = v;
+  }
   return r;
 #endif
 }
