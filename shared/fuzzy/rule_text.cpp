@@ -6,7 +6,13 @@
 #include <optional>
 #include <vector>
 
+#include "fuzzy/validate.h"
+
 namespace vireo::fuzzy {
+
+// A rule the parser refuses for nesting could never run anyway; the validator, not the parser,
+// explains the engine's own (smaller) depth limit.
+static_assert(kMaxRuleNesting >= kMaxRuleDepth);
 
 namespace {
 
@@ -139,15 +145,35 @@ class Parser {
     return Expr::all_of(std::move(ops));
   }
 
+  bool at_word(std::string_view k) const {
+    return tok_.kind == Token::Kind::word && tok_.text == k;
+  }
+
+  /// Enters one level of nesting at the current token (a 'not' or a '('), or fails naming it.
+  /// The bound keeps this parser's recursion, and the recursion of everything that walks or
+  /// destroys the Expr tree it builds, shallow on any thread's stack.
+  bool nest() {
+    if (++depth_ <= kMaxRuleNesting) return true;
+    fail(std::string("nested ") + std::to_string(depth_) + " deep, at most " +
+         std::to_string(kMaxRuleNesting));
+    error_->code = ProblemCode::limit_exceeded;
+    return false;
+  }
+
   std::optional<Expr> unary() {
-    if (keyword("not")) {
+    if (at_word("not")) {
+      if (!nest()) return std::nullopt;
+      advance();
       auto e = unary();
+      --depth_;
       if (!e) return std::nullopt;
       return Expr::negation(std::move(*e));
     }
     if (tok_.kind == Token::Kind::open) {
+      if (!nest()) return std::nullopt;
       advance();
       auto e = or_expr();
+      --depth_;
       if (!e) return std::nullopt;
       if (tok_.kind != Token::Kind::close) {
         fail("expected ')'");
@@ -162,8 +188,13 @@ class Parser {
       fail(std::string("expected 'is' after '") + *variable + "'");
       return std::nullopt;
     }
+    // 'x is not not T' nests like 'not not x is T'.
     int negations = 0;
-    while (keyword("not")) ++negations;
+    for (; at_word("not"); ++negations) {
+      if (!nest()) return std::nullopt;
+      advance();
+    }
+    depth_ -= negations;
     auto term = name("a term name");
     if (!term) return std::nullopt;
     Expr e = Expr::is(std::move(*variable), std::move(*term));
@@ -187,6 +218,7 @@ class Parser {
   std::size_t pos_ = 0;
   Token tok_{Token::Kind::end, "", 0};
   std::optional<Problem> error_;
+  int depth_ = 0;  // 'not's and '('s around the current token
 };
 
 std::string operand_text(const Expr& e) {

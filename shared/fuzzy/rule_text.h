@@ -21,7 +21,17 @@ bool is_keyword(std::string_view word);
 /// A name the rule language can spell: an identifier that is not a keyword.
 bool is_valid_name(std::string_view name);
 
-/// The rule, or one `syntax` problem (field empty, message naming the column).
+/// How deep a rule may nest: every 'not' and every '(' around a proposition counts one ("not (a
+/// is x or b is y)" is 2 deep, "a is not not x" 2, "a is x" 0). Four times the engine's
+/// kMaxRuleDepth, so the validator, with its own message, refuses the rules the engine cannot run;
+/// small enough that parsing, formatting, validating and destroying a rule recurse a few KiB deep
+/// at most, on any thread: rules reach the parser from files and, on the agent's I/O thread, from
+/// the link.
+inline constexpr int kMaxRuleNesting = 64;
+
+/// The rule, or one problem (field empty, message naming the column): `syntax`, or
+/// `limit_exceeded` for a rule nested deeper than kMaxRuleNesting ("column 68: nested 65 deep,
+/// at most 64"), found before the parser recurses any deeper.
 Result<Rule> parse_rule(std::string_view text);
 
 /// The canonical text of a rule (parse_rule(format_rule(r)) == r for rules in canonical form:

@@ -354,7 +354,7 @@ class FllReader {
     }
     auto r = parse_rule(text);
     if (!r) {
-      add(ProblemCode::syntax, line, r.problems().front().message);
+      add(r.problems().front().code, line, r.problems().front().message);
       return;
     }
     d_.rules.push_back(std::move(*r));

@@ -403,7 +403,7 @@ Result<Definition> from_json(std::string_view text) {
       }
       auto rule = parse_rule(rj.get<std::string>());
       if (!rule) {
-        r.add(ProblemCode::syntax, at("rules", k), rule.problems().front().message);
+        r.add(rule.problems().front().code, at("rules", k), rule.problems().front().message);
         continue;
       }
       d.rules.push_back(std::move(*rule));

@@ -15,7 +15,8 @@ vireo_test(fuzzy_rules_test SOURCES rule_text_test.cpp validate_test.cpp DEPS vi
 vireo_test(fuzzy_controller_test SOURCES controller_test.cpp system_test.cpp DEPS vireo::fuzzy
            LABELS unit)
 vireo_test(fuzzy_slot_test SOURCES slot_test.cpp DEPS vireo::fuzzy Threads::Threads LABELS unit)
-vireo_test(fuzzy_io_test SOURCES io_test.cpp defaults_test.cpp DEPS vireo::fuzzy_io LABELS unit)
+vireo_test(fuzzy_io_test SOURCES io_test.cpp defaults_test.cpp limits_test.cpp DEPS vireo::fuzzy_io
+           LABELS unit)
 target_compile_definitions(fuzzy_io_test PRIVATE VIREO_CONTROLLERS_DIR="${fuzzy_resources}"
   VIREO_FUZZY_TEST_DATA="${fuzzy_test_data}")
 

@@ -58,6 +58,50 @@ TEST(ParseRule, ErrorsNameTheColumn) {
   EXPECT_EQ(message("if a is and then o is t"), "column 9: expected a term name, got 'and'");
 }
 
+std::string repeat(std::string_view s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+/// The one problem of a rule that must not parse, as "code: message".
+std::string refusal(const std::string& text) {
+  const auto r = parse_rule(text);
+  EXPECT_FALSE(r.ok());
+  if (r.ok()) return {};
+  EXPECT_EQ(r.problems().size(), 1u);
+  return std::string(code_name(r.problems().front().code)) + ": " + r.problems().front().message;
+}
+
+TEST(ParseRule, NestingBeyond64IsRefusedNotRecursedInto) {
+  // 100,000 levels overflowed the stack of the recursive parser (and of the Expr destructor).
+  constexpr int kDeep = 100'000;
+  EXPECT_EQ(refusal("if " + repeat("(", kDeep) + "x is a" + repeat(")", kDeep) + " then y is b"),
+            "limit_exceeded: column 68: nested 65 deep, at most 64");  // the 65th '('
+  EXPECT_EQ(refusal("if " + repeat("not ", kDeep) + "x is a then y is b"),
+            "limit_exceeded: column 260: nested 65 deep, at most 64");
+  EXPECT_EQ(refusal("if x is " + repeat("not ", kDeep) + "a then y is b"),
+            "limit_exceeded: column 265: nested 65 deep, at most 64");
+  // Parentheses and both kinds of 'not' count together.
+  EXPECT_EQ(refusal("if " + repeat("(not ", 32) + "x is not a" + repeat(")", 32) + " then y is b"),
+            "limit_exceeded: column 169: nested 65 deep, at most 64");
+}
+
+TEST(ParseRule, NestingOf64IsRead) {
+  const auto parens = parse_rule("if " + repeat("(", 64) + "x is a" + repeat(")", 64) + " and " +
+                                 repeat("(", 64) + "z is c" + repeat(")", 64) + " then y is b");
+  ASSERT_TRUE(parens.ok()) << parens.problems().front().message;
+  EXPECT_EQ(parens->antecedent, Expr::all_of({Expr::is("x", "a"), Expr::is("z", "c")}));
+  const auto nots =
+      parse_rule("if " + repeat("not ", 32) + "x is " + repeat("not ", 32) + "a then y is b");
+  ASSERT_TRUE(nots.ok()) << nots.problems().front().message;
+  int depth = 0;
+  for (const Expr* e = &nots->antecedent; e->kind == Expr::Kind::negation; e = &e->operands[0]) {
+    ++depth;
+  }
+  EXPECT_EQ(depth, 64);
+}
+
 TEST(FormatRule, WritesCanonicalTextThatReadsBack) {
   for (const char* text : {
            "if err_px is NB and derr_px is ZE then move_cnt is NB",
