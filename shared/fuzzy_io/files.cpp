@@ -1,5 +1,4 @@
 #include <fstream>
-#include <sstream>
 
 #include "fuzzy_io/formats.h"
 #include "fuzzy_io/text_util.h"
@@ -23,9 +22,16 @@ Result<Imported> read_file(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Problem{ProblemCode::missing_field, name, "cannot open the file"};
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  // One byte more than the bound tells a file that is too large, without reading all of it (it
+  // may be /dev/zero).
+  std::string text(kMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxFileBytes) {
+    return Problem{ProblemCode::limit_exceeded, name,
+                   std::string("more than ") + std::to_string(kMaxFileBytes) +
+                       " bytes: a controller file is at most 1 MiB"};
+  }
   Result<Imported> r = [&]() -> Result<Imported> {
     switch (*format) {
       case Format::json: {

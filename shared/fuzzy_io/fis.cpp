@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "fuzzy/rule_text.h"
+#include "fuzzy/validate.h"
 #include "fuzzy_io/formats.h"
 #include "fuzzy_io/text_util.h"
 
@@ -61,6 +62,11 @@ class FisReader {
       if (const auto pct = s.find('%'); pct != std::string_view::npos) s = s.substr(0, pct);
       s = trim(s);
       if (s.empty()) continue;
+      if (const std::size_t bad = detail::invalid_utf8_at(s); bad != std::string_view::npos) {
+        invalid_utf8(sections.empty() ? nullptr : &sections.back(), n + 1, s,
+                     static_cast<std::size_t>(s.data() - text.data()), bad);
+        continue;
+      }
       if (s.front() == '[' && s.back() == ']' && s.find('=') == std::string_view::npos) {
         sections.push_back({std::string(s.substr(1, s.size() - 2)), n + 1, {}});
         continue;
@@ -79,10 +85,10 @@ class FisReader {
         system = &sec;
       } else if (sec.name == "Rules") {
         rules = &sec;
-      } else if (sec.name.rfind("Input", 0) == 0 && to_number(sec.name.substr(5))) {
-        inputs[static_cast<int>(*to_number(sec.name.substr(5)))] = &sec;
-      } else if (sec.name.rfind("Output", 0) == 0 && to_number(sec.name.substr(6))) {
-        outputs[static_cast<int>(*to_number(sec.name.substr(6)))] = &sec;
+      } else if (sec.name.rfind("Input", 0) == 0) {
+        if (const auto i = section_number(sec, "Input", kMaxInputs)) inputs[*i] = &sec;
+      } else if (sec.name.rfind("Output", 0) == 0) {
+        if (const auto j = section_number(sec, "Output", kMaxOutputs)) outputs[*j] = &sec;
       } else {
         add(ProblemCode::unsupported_feature, sec.line, std::string("section [") + sec.name + "]");
       }
@@ -135,6 +141,42 @@ class FisReader {
     add(ProblemCode::unsupported_feature, line, std::move(feature) + " is not supported by Vireo");
   }
 
+  /// A line (at `offset` in the file) with a bad byte at `bad`: names the section and the key
+  /// unless the bad byte is in them. The line is not read.
+  void invalid_utf8(const Section* sec, std::size_t line, std::string_view s, std::size_t offset,
+                    std::size_t bad) {
+    const auto eq = s.find('=');
+    std::string where;
+    if (sec && eq != std::string_view::npos && bad > eq) {
+      where = std::string("[") + sec->name + "] " + std::string(trim(s.substr(0, eq))) + ": ";
+    }
+    add(ProblemCode::syntax, line,
+        where + detail::invalid_utf8_message(offset + bad, static_cast<unsigned char>(s[bad])));
+  }
+
+  /// N of [InputN] or [OutputN], 1..most; or nullopt and a problem naming the section.
+  std::optional<int> section_number(const Section& sec, std::string_view kind, std::size_t most) {
+    const std::string_view digits = std::string_view(sec.name).substr(kind.size());
+    const auto n = detail::to_integer(digits);
+    if (n && *n >= 1 && *n <= static_cast<long long>(most)) return static_cast<int>(*n);
+    add(detail::out_of_range_code(digits, static_cast<long long>(most)), sec.line,
+        std::string("section [") + sec.name + "]: expected [" + std::string(kind) + "1] .. [" +
+            std::string(kind) + std::to_string(most) + "]");
+    return std::nullopt;
+  }
+
+  /// The value of a count key (NumInputs=2) in 0..most; or nullopt and a problem naming the
+  /// section, key and value. Counts size loops and allocations, so nothing unbounded passes.
+  std::optional<int> count(const Section& sec, std::size_t line, const std::string& key,
+                           const std::string& value, std::size_t most) {
+    const auto n = detail::to_integer(value);
+    if (n && *n >= 0 && *n <= static_cast<long long>(most)) return static_cast<int>(*n);
+    add(detail::out_of_range_code(value, static_cast<long long>(most)), line,
+        std::string("[") + sec.name + "] " + key + "=" + value + ": expected an integer 0.." +
+            std::to_string(most));
+    return std::nullopt;
+  }
+
   static std::pair<std::string, std::string> key_value(const std::string& s) {
     const auto eq = s.find('=');
     if (eq == std::string::npos) return {};
@@ -160,15 +202,14 @@ class FisReader {
         } else if (t != "mamdani") {
           unsupported(line, std::string("system type '") + t + "'");
         }
-      } else if (key == "Version" || key == "DisableStructuralChecks" || key == "NumRules") {
+      } else if (key == "Version" || key == "DisableStructuralChecks") {
         // Informative only.
-      } else if (key == "NumInputs" || key == "NumOutputs") {
-        const auto n = to_number(value);
-        if (!n || *n < 0) {
-          add(ProblemCode::syntax, line, key + " needs a count");
-        } else {
-          (key == "NumInputs" ? num_inputs_ : num_outputs_) = static_cast<int>(*n);
-        }
+      } else if (key == "NumRules") {
+        count(sec, line, key, value, kMaxRules);  // informative, but a count like the others
+      } else if (key == "NumInputs") {
+        num_inputs_ = count(sec, line, key, value, kMaxInputs).value_or(0);
+      } else if (key == "NumOutputs") {
+        num_outputs_ = count(sec, line, key, value, kMaxOutputs).value_or(0);
       } else if (key == "AndMethod") {
         const std::string m = q.value_or(value);
         if (m == "min") {
@@ -257,12 +298,7 @@ class FisReader {
           v.max = (*r)[1];
         }
       } else if (key == "NumMFs") {
-        const auto n = to_number(value);
-        if (!n) {
-          add(ProblemCode::syntax, line, "NumMFs needs a count");
-        } else {
-          num_mfs = static_cast<int>(*n);
-        }
+        num_mfs = count(sec, line, key, value, kMaxTermsPerVariable).value_or(-1);
       } else if (key.rfind("MF", 0) == 0) {
         membership_function(line, value, v, output);
       } else {
@@ -374,22 +410,23 @@ class FisReader {
       Rule r;
       r.weight = *weight;
       std::vector<Expr> ops;
+      // Indices stay doubles until they are known to name an MF: 1e300 or inf cannot be cast.
       for (std::size_t i = 0; i < ins.size(); ++i) {
-        const int k = static_cast<int>(ins[i]);
+        const double k = ins[i];
         if (k == 0) continue;
         const auto& terms = d_.inputs[i].terms;
-        if (std::abs(k) > static_cast<int>(terms.size())) {
+        if (std::abs(k) > static_cast<double>(terms.size())) {
           add(ProblemCode::rule_unknown_term, line,
               std::string("input ") + std::to_string(i + 1) + " has no MF " +
-                  std::to_string(std::abs(k)));
+                  format_number(std::abs(k)));
           ok = false;
           break;
         }
-        Expr e = Expr::is(d_.inputs[i].name, terms[static_cast<std::size_t>(std::abs(k) - 1)].name);
+        Expr e = Expr::is(d_.inputs[i].name, terms[static_cast<std::size_t>(std::abs(k)) - 1].name);
         ops.push_back(k < 0 ? Expr::negation(std::move(e)) : std::move(e));
       }
       for (std::size_t j = 0; ok && j < outs.size(); ++j) {
-        const int k = static_cast<int>(outs[j]);
+        const double k = outs[j];
         if (k == 0) continue;
         if (k < 0) {
           unsupported(line, "a negated conclusion");
@@ -397,13 +434,13 @@ class FisReader {
           break;
         }
         const auto& terms = d_.outputs[j].terms;
-        if (k > static_cast<int>(terms.size())) {
+        if (k > static_cast<double>(terms.size())) {
           add(ProblemCode::rule_unknown_term, line,
-              std::string("output ") + std::to_string(j + 1) + " has no MF " + std::to_string(k));
+              std::string("output ") + std::to_string(j + 1) + " has no MF " + format_number(k));
           ok = false;
           break;
         }
-        r.conclusions.push_back({d_.outputs[j].name, terms[static_cast<std::size_t>(k - 1)].name});
+        r.conclusions.push_back({d_.outputs[j].name, terms[static_cast<std::size_t>(k) - 1].name});
       }
       if (!ok) continue;
       if (ops.empty()) {

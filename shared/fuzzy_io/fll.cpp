@@ -62,6 +62,17 @@ class FllReader {
       s = trim(s);
       if (s.empty()) continue;
       const auto colon = s.find(':');
+      if (const std::size_t bad = detail::invalid_utf8_at(s); bad != std::string_view::npos) {
+        // Name the key unless the bad byte is in it; either way the line is not read.
+        const std::string key = colon != std::string_view::npos && bad > colon
+                                    ? std::string(trim(s.substr(0, colon))) + ": "
+                                    : std::string();
+        add(ProblemCode::syntax, line,
+            key +
+                detail::invalid_utf8_message(static_cast<std::size_t>(s.data() - text.data()) + bad,
+                                             static_cast<unsigned char>(s[bad])));
+        continue;
+      }
       if (colon == std::string_view::npos) {
         add(ProblemCode::syntax, line,
             std::string("expected 'key: value', got '") + std::string(s) + "'");

@@ -13,6 +13,7 @@
 /// fuzzy::validate(), which Controller::compile() runs.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -47,6 +48,8 @@ struct Exported {
 /// Reads a JSON controller; refuses a schema_version newer than fuzzy::kSchemaVersion.
 Result<Definition> from_json(std::string_view text);
 /// Writes one: stable key order, one rule or table row per line, numbers that read back exactly.
+/// Precondition: every string is valid UTF-8, as every reader here guarantees (nlohmann::json
+/// throws otherwise).
 std::string to_json(const Definition& definition);
 
 // ---- fuzzylite FLL
@@ -72,7 +75,13 @@ enum class Format { json, fll, fis };
 /// By extension: .json, .fll, .fis (case-insensitive).
 std::optional<Format> format_of(const std::filesystem::path& path);
 
-/// Reads a file in the format its extension names. Problems name the file in their field.
+/// The largest controller file read_file() reads: four times what the agent takes over the link
+/// (256 KiB), and more than the engine's largest controller (512 rules of up to 64 nodes, 16
+/// inputs and 8 outputs of 32 terms) needs with names of the usual length.
+inline constexpr std::size_t kMaxFileBytes = std::size_t{1} << 20;
+
+/// Reads a file in the format its extension names. Problems name the file in their field. A
+/// file larger than kMaxFileBytes is refused (limit_exceeded) after reading kMaxFileBytes + 1.
 Result<Imported> read_file(const std::filesystem::path& path);
 /// The text of a definition in a format.
 Result<Exported> write_text(const Definition& definition, Format format,

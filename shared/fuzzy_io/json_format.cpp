@@ -2,12 +2,14 @@
 // diffable layout.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "fuzzy/rule_text.h"
 #include "fuzzy_io/formats.h"
+#include "fuzzy_io/text_util.h"
 
 namespace vireo::fuzzy_io {
 
@@ -27,6 +29,15 @@ std::string at(const std::string& path, std::size_t i) {
 
 const char* type_name(const json& j) {
   return j.type_name();
+}
+
+/// Whether an integer JSON value lies in [lo, hi], compared without converting it: nlohmann::json
+/// holds integers >= 0 as unsigned, and get<std::int64_t>() of 2^64 - 1 would be -1.
+bool in_range(const json& j, std::int64_t lo, std::int64_t hi) {
+  if (!j.is_number_unsigned()) return j.get<std::int64_t>() >= lo && j.get<std::int64_t>() <= hi;
+  const auto u = j.get<std::uint64_t>();
+  return hi >= 0 && u <= static_cast<std::uint64_t>(hi) &&
+         (lo <= 0 || u >= static_cast<std::uint64_t>(lo));
 }
 
 class Reader {
@@ -84,16 +95,51 @@ class Reader {
     return number(*j, at(path, key));
   }
 
-  std::optional<std::int64_t> integer(const json& obj, const std::string& path, const char* key,
-                                      bool required) {
+  /// An integer JSON value, or nullopt and a wrong_type problem.
+  const json* integral(const json& obj, const std::string& path, const char* key, bool required) {
     const json* j = field(obj, path, key, required);
-    if (!j) return std::nullopt;
-    if (!j->is_number_integer()) {
+    if (j && !j->is_number_integer()) {
       add(ProblemCode::wrong_type, at(path, key),
           std::string("needs an integer, got ") + type_name(*j));
+      return nullptr;
+    }
+    return j;
+  }
+
+  /// An integer in [lo, hi], checked before anything narrows it (get<int>() of 4294967299 is 3);
+  /// beyond, a problem naming the field and the value.
+  std::optional<std::int64_t> integer(const json& obj, const std::string& path, const char* key,
+                                      bool required, std::int64_t lo, std::int64_t hi) {
+    const json* j = integral(obj, path, key, required);
+    if (!j) return std::nullopt;
+    if (!in_range(*j, lo, hi)) {
+      add(ProblemCode::wrong_type, at(path, key),
+          std::string("needs an integer from ") + std::to_string(lo) + " to " + std::to_string(hi) +
+              ", got " + j->dump());
       return std::nullopt;
     }
     return j->get<std::int64_t>();
+  }
+
+  /// An int field (a layout's count): its whole range; the validator checks the meaning.
+  std::optional<int> int_field(const json& obj, const std::string& path, const char* key) {
+    const auto n = integer(obj, path, key, false, std::numeric_limits<int>::min(),
+                           std::numeric_limits<int>::max());
+    if (!n) return std::nullopt;
+    return static_cast<int>(*n);
+  }
+
+  /// A non-negative 64-bit integer (the definition's version): 0 .. 2^64 - 1.
+  std::optional<std::uint64_t> unsigned_integer(const json& obj, const std::string& path,
+                                                const char* key, bool required) {
+    const json* j = integral(obj, path, key, required);
+    if (!j) return std::nullopt;
+    if (!j->is_number_unsigned()) {
+      add(ProblemCode::wrong_type, at(path, key),
+          std::string("needs a non-negative integer, got ") + j->dump());
+      return std::nullopt;
+    }
+    return j->get<std::uint64_t>();
   }
 
   std::optional<std::vector<double>> numbers(const json& obj, const std::string& path,
@@ -157,8 +203,8 @@ class Reader {
         l.shape = *shape;
       }
     }
-    if (auto n = integer(j, path, "count", false)) l.count = static_cast<int>(*n);
-    if (auto n = integer(j, path, "sector_terms", false)) l.sector_terms = static_cast<int>(*n);
+    if (auto n = int_field(j, path, "count")) l.count = *n;
+    if (auto n = int_field(j, path, "sector_terms")) l.sector_terms = *n;
     if (auto x = number(j, path, "sector", false)) l.sector = *x;
     if (auto x = number(j, path, "plateau", false)) l.plateau = *x;
     if (auto x = number(j, path, "zero_plateau", false)) l.zero_plateau = *x;
@@ -298,6 +344,15 @@ void write_variable(std::ostringstream& o, const Variable& v, const OutputVariab
 }  // namespace
 
 Result<Definition> from_json(std::string_view text) {
+  // nlohmann::json refuses invalid UTF-8 too, but its message quotes the bad bytes, and a
+  // problem's message must itself be text that JSON (a flight log, an ack) can carry.
+  if (const std::size_t bad = detail::invalid_utf8_at(text); bad != std::string_view::npos) {
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+    return Problem{ProblemCode::syntax, "",
+                   std::string("line ") + std::to_string(line) + ": " +
+                       detail::invalid_utf8_message(bad, static_cast<unsigned char>(text[bad]))};
+  }
   json j;
   try {
     j = json::parse(text.begin(), text.end());
@@ -310,7 +365,9 @@ Result<Definition> from_json(std::string_view text) {
   if (!j.is_object()) return Problem{ProblemCode::wrong_type, "", "a controller is a JSON object"};
   Reader r;
   Definition d;
-  const auto schema = r.integer(j, "", "schema_version", true);
+  const auto schema =
+      r.integer(j, "", "schema_version", true, std::numeric_limits<std::int64_t>::min(),
+                std::numeric_limits<std::int64_t>::max());
   if (schema && (*schema < 1 || *schema > kSchemaVersion)) {
     return Problem{ProblemCode::schema_version, "schema_version",
                    std::string("schema version ") + std::to_string(*schema) +
@@ -322,13 +379,7 @@ Result<Definition> from_json(std::string_view text) {
           "table", "rules"});
   if (auto s = r.string(j, "", "name", true)) d.name = *s;
   if (auto s = r.string(j, "", "description", false)) d.description = *s;
-  if (auto v = r.integer(j, "", "version", true)) {
-    if (*v < 0) {
-      r.add(ProblemCode::wrong_type, "version", "needs a non-negative integer");
-    } else {
-      d.version = static_cast<std::uint64_t>(*v);
-    }
-  }
+  if (auto v = r.unsigned_integer(j, "", "version", true)) d.version = *v;
   if (const json* ops = r.object(j, "", "operators", false)) {
     r.only(*ops, "operators", {"and", "or", "implication", "aggregation"});
     if (auto e = r.choice<AndOp>(*ops, "operators", "and", and_op_from_name, "min, product")) {

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "fuzzy/definition.h"
+#include "fuzzy/problem.h"
 
 namespace vireo::fuzzy_io::detail {
 
@@ -46,6 +48,49 @@ inline std::vector<std::string_view> words(std::string_view s) {
   return out;
 }
 
+/// The offset of the first byte of `s` that does not start well-formed UTF-8 (RFC 3629: no
+/// overlong forms, no surrogates, nothing above U+10FFFF, no cut-off sequence), or npos. The
+/// readers refuse such text: names and descriptions end up in JSON, which is UTF-8 only.
+inline std::size_t invalid_utf8_at(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t more = 0;                // continuation bytes
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the first continuation byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    if (c >= 0xC2 && c <= 0xDF) {
+      more = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      more = 2;
+      if (c == 0xE0) lo = 0xA0;  // overlong
+      if (c == 0xED) hi = 0x9F;  // surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      more = 3;
+      if (c == 0xF0) lo = 0x90;  // overlong
+      if (c == 0xF4) hi = 0x8F;  // above U+10FFFF
+    } else {
+      return i;
+    }
+    for (std::size_t k = 1; k <= more; ++k) {
+      if (i + k >= s.size()) return i;
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return i;
+    }
+    i += more + 1;
+  }
+  return std::string_view::npos;
+}
+
+/// "invalid UTF-8 at byte offset 23 (0xE9)": `offset` counts from the start of the text.
+inline std::string invalid_utf8_message(std::size_t offset, unsigned char byte) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  return std::string("invalid UTF-8 at byte offset ") + std::to_string(offset) + " (0x" +
+         kHex[byte >> 4] + kHex[byte & 15] + ")";
+}
+
 /// A whole-string number: decimals, exponents, nan, inf, -inf.
 inline std::optional<double> to_number(std::string_view s) {
   s = trim(s);
@@ -54,6 +99,25 @@ inline std::optional<double> to_number(std::string_view s) {
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
   return v;
+}
+
+/// A whole-string decimal integer: "12", "+3", "-1"; not "1e9", "1.0" or "nan". Read into 64
+/// bits, so callers range-check before narrowing; nullopt beyond them too.
+inline std::optional<long long> to_integer(std::string_view s) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
+  return v;
+}
+
+/// For a problem with a value that is not an integer in [lo, hi]: limit_exceeded when it is a
+/// whole number above hi (too many of something), syntax otherwise.
+inline vireo::fuzzy::ProblemCode out_of_range_code(std::string_view s, long long hi) {
+  const auto x = to_number(s);
+  const bool too_many = x && std::isfinite(*x) && *x == std::floor(*x) && *x > hi;
+  return too_many ? vireo::fuzzy::ProblemCode::limit_exceeded : vireo::fuzzy::ProblemCode::syntax;
 }
 
 inline std::string lower(std::string_view s) {
