@@ -221,6 +221,11 @@ int eval(const std::string& path, bool quiet) {
 // ---- surface
 // ----------------------------------------------------------------------------------------
 
+/// Image sizes: the smallest that holds the axes, labels and colour bar; the largest a print
+/// needs. At 4096 x 4096 the image and the values take about 180 MB and 16.8 million
+/// evaluations; the bound keeps a typo (--width 100000: 30 GB) from exhausting memory.
+constexpr int kMinWidth = 480, kMinHeight = 360, kMaxSize = 4096;
+
 struct SurfaceOptions {
   std::string controller;
   std::string png;
@@ -303,6 +308,12 @@ std::string with_unit(const fuzzy::Variable& v) {
 }
 
 int surface(const SurfaceOptions& o) {
+  // Before the evaluation, not after it (cv::imwrite throws for a name it has no writer for).
+  if (!cv::haveImageWriter(o.png)) {
+    std::fprintf(stderr, "%s: surface: cannot write '%s': not an image format (use .png)\n", kTool,
+                 o.png.c_str());
+    return 2;
+  }
   auto c = load(o.controller);
   if (!c) return 1;
   if (c->input_count() < 2) {
@@ -349,7 +360,7 @@ int surface(const SurfaceOptions& o) {
   const fuzzy::Variable& vx = c->input(xi);
   const fuzzy::Variable& vy = c->input(yi);
   const fuzzy::OutputVariable& vo = c->output(out);
-  const int W = std::max(480, o.width), H = std::max(360, o.height);
+  const int W = o.width, H = o.height;  // kMinWidth .. kMaxSize, kMinHeight .. kMaxSize
   const int left = 100, right = 175, top = 92, bottom = 86;
   const cv::Rect plot(left, top, W - left - right, H - top - bottom);
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -481,9 +492,16 @@ int surface(const SurfaceOptions& o) {
   return 0;
 }
 
-}  // namespace
+/// One line of an exception's text (OpenCV's end in a newline).
+std::string one_line(std::string s) {
+  for (char& ch : s) {
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{
       "vireo-fuzzy: evaluate, convert, check and plot fuzzy controllers (.json, .fll, .fis)"};
   app.set_version_flag("--version", std::string("vireo-fuzzy ") + VIREO_VERSION);
@@ -518,8 +536,12 @@ int main(int argc, char** argv) {
   surface_cmd->add_option("--x", s.x, "input along x (default: the first)");
   surface_cmd->add_option("--y", s.y, "input along y (default: the second)");
   surface_cmd->add_option("--at", s.at, "INPUT=VALUE for the other inputs (default: mid-range)");
-  surface_cmd->add_option("--width", s.width, "image width in pixels")->capture_default_str();
-  surface_cmd->add_option("--height", s.height, "image height in pixels")->capture_default_str();
+  surface_cmd->add_option("--width", s.width, "image width in pixels")
+      ->check(CLI::Range(kMinWidth, kMaxSize))
+      ->capture_default_str();
+  surface_cmd->add_option("--height", s.height, "image height in pixels")
+      ->check(CLI::Range(kMinHeight, kMaxSize))
+      ->capture_default_str();
 
   auto* check_cmd = app.add_subcommand(
       "check", "validate; print every problem by field; exit 1 when the controller is invalid");
@@ -549,4 +571,19 @@ int main(int argc, char** argv) {
   if (convert_cmd->parsed()) return convert(in_file, out_file, resolution);
   if (surface_cmd->parsed()) return surface(s);
   return check(controller, strict);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Bad input is reported where it is found, as above. Whatever still escapes (memory exhausted,
+  // a library's exception) ends here as one line and exit code 1, never std::terminate's abort.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", kTool, one_line(e.what()).c_str());
+  } catch (...) {
+    std::fprintf(stderr, "%s: internal error: an exception of unknown type\n", kTool);
+  }
+  return 1;
 }

@@ -1,14 +1,18 @@
 // vireo-fuzzy as a user runs it: eval, convert, surface, check, and bad arguments.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fuzzy/controller.h"
@@ -39,13 +43,16 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Outcome run(const std::string& args, const std::string& stdin_text = "") {
+  /// `shell` runs before the tool in the same shell ("ulimit -v 300000 && ").
+  Outcome run(const std::string& args, const std::string& stdin_text = "",
+              const std::string& shell = "") {
     const fs::path in = dir_ / "stdin", out = dir_ / "stdout", err = dir_ / "stderr";
     std::ofstream(in) << stdin_text;
     // Under ThreadSanitizer, ignore what it finds in the third-party libraries vireo-fuzzy loads.
-    const std::string cmd = std::string("TSAN_OPTIONS=\"$TSAN_OPTIONS suppressions=") +
-                            VIREO_TSAN_SUPPRESSIONS + "\" " + VIREO_FUZZY_BIN + " " + args + " < " +
-                            in.string() + " > " + out.string() + " 2> " + err.string();
+    const std::string cmd = shell +
+                            "TSAN_OPTIONS=\"$TSAN_OPTIONS suppressions=" + VIREO_TSAN_SUPPRESSIONS +
+                            "\" " + VIREO_FUZZY_BIN + " " + args + " < " + in.string() + " > " +
+                            out.string() + " 2> " + err.string();
     const int raw = std::system(cmd.c_str());
     return Outcome{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
   }
@@ -190,6 +197,138 @@ TEST_F(Cli, BadArgumentsExitNonZeroWithOneLine) {
   const Outcome v = run("--version");
   EXPECT_EQ(v.status, 0);
   EXPECT_EQ(v.out.rfind("vireo-fuzzy ", 0), 0u);
+}
+
+// ---- Bad input never crashes vireo-fuzzy (issue 14) -------------------------------------------
+
+std::string repeat(std::string_view s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+const std::string kFllHead =
+    "Engine: e\n  description: plain\nInputVariable: x\n  range: 0 1\n  lock-range: true\n"
+    "  term: a Triangle 0 0.5 1\nOutputVariable: y\n  range: 0 1\n  defuzzifier: Centroid 100\n"
+    "  term: b Triangle 0 0.5 1\nRuleBlock: r\n";
+
+TEST_F(Cli, ARuleNestedTooDeepIsAProblemNotAStackOverflow) {
+  const fs::path fll = dir_ / "deep.fll";
+  std::ofstream(fll) << kFllHead << "  rule: if " << repeat("not ", 100'000)
+                     << "x is a then y is b\n";
+  const Outcome r = run("check " + fll.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, fll.string() + ": line 12: column 260: nested 65 deep, at most 64 " +
+                       "[limit_exceeded]\nvireo-fuzzy: " + fll.string() +
+                       ": invalid (1 problem)\n");
+}
+
+TEST_F(Cli, FisCountsBeyondTheEngineLimitsAreProblems) {
+  std::string text = slurp(kTestData / "tipper.fis");
+  const auto at = text.find("NumInputs=2");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 11, "NumInputs=1e9");
+  const fs::path fis = dir_ / "huge.fis";
+  std::ofstream(fis) << text;
+  const Outcome r = run("check " + fis.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, fis.string() + ": line 9: [System] NumInputs=1e9: expected an integer 0..16 " +
+                       "[limit_exceeded]\nvireo-fuzzy: " + fis.string() +
+                       ": invalid (1 problem)\n");
+}
+
+TEST_F(Cli, ConvertRefusesInvalidUtf8NamingTheFileAndField) {
+  // Latin-1 text: convert to JSON threw nlohmann::json's type_error 316 and aborted.
+  const fs::path fll = dir_ / "latin1.fll";
+  std::string text = kFllHead + "  rule: if x is a then y is b\n";
+  text.replace(text.find("plain"), 5, "caf\xE9");
+  std::ofstream(fll, std::ios::binary) << text;
+  const Outcome r = run("convert " + fll.string() + " " + (dir_ / "out.json").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, fll.string() + ": line 2: description: invalid UTF-8 at byte offset 28 (0xE9) " +
+                       "[syntax]\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out.json"));
+
+  std::string fis_text = slurp(kTestData / "tipper.fis");
+  const auto name = fis_text.find("Name='tipper'");
+  ASSERT_NE(name, std::string::npos);
+  fis_text.replace(name, 13, "Name='tipp\xE9r'");
+  const fs::path fis = dir_ / "latin1.fis";
+  std::ofstream(fis, std::ios::binary) << fis_text;
+  const Outcome f = run("convert " + fis.string() + " " + (dir_ / "out.json").string());
+  EXPECT_EQ(f.status, 1);
+  EXPECT_EQ(f.err,
+            fis.string() + ": line " +
+                std::to_string(1 + std::count(fis_text.begin(),
+                                              fis_text.begin() + static_cast<long>(name), '\n')) +
+                ": [System] Name: invalid UTF-8 at byte offset " + std::to_string(name + 10) +
+                " (0xE9) [syntax]\n");
+}
+
+TEST_F(Cli, SurfaceSizesAreBounded) {
+  const std::string png = " -o " + (dir_ / "s.png").string();
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--width 4097", "--width: Value 4097 not in range 480 to 4096"},
+           {"--width 100000", "--width: Value 100000 not in range 480 to 4096"},
+           {"--width 479", "--width: Value 479 not in range 480 to 4096"},
+           {"--height 4097", "--height: Value 4097 not in range 360 to 4096"},
+           {"--height -1", "--height: Value -1 not in range 360 to 4096"},
+       }) {
+    const Outcome r = run("surface " + pan() + png + " " + args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(r.err, "vireo-fuzzy: " + message + " (see --help)\n");
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "s.png"));
+}
+
+TEST_F(Cli, SurfaceRefusesAFileNameWithoutAnImageFormat) {
+  // cv::imwrite threw (and the tool aborted) after the whole evaluation.
+  const Outcome r = run("surface " + pan() + " -o " + (dir_ / "s.txt").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "vireo-fuzzy: surface: cannot write '" + (dir_ / "s.txt").string() +
+                       "': not an image format (use .png)\n");
+}
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+TEST_F(Cli, AnExceptionThatEscapesIsAnInternalErrorNotAnAbort) {
+  if (kSanitized) GTEST_SKIP() << "sanitizers reserve more address space than ulimit -v allows";
+  // Out of memory: under a limit that the smallest surface just fits in, the largest (about
+  // 180 MB more) cannot allocate its image; OpenCV throws cv::Exception, which nothing catches
+  // before main's catch-all.
+  const std::string small =
+      "surface " + pan() + " -o " + (dir_ / "s.png").string() + " --width 480 --height 360";
+  auto fits = [&](long kib) {
+    return run(small, "", "ulimit -v " + std::to_string(kib) + " && ").status == 0;
+  };
+  // KiB: does not fit, fits (8 GiB, or the limit this test already runs under).
+  long lo = 16 * 1024, hi = 8L * 1024 * 1024;
+  rlimit as{};
+  if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
+    hi = std::min(hi, static_cast<long>(as.rlim_cur / 1024));
+  }
+  ASSERT_TRUE(fits(hi));
+  while (hi - lo > 4 * 1024) {
+    const long mid = (lo + hi) / 2;
+    (fits(mid) ? hi : lo) = mid;
+  }
+  const Outcome r =
+      run("surface " + pan() + " -o " + (dir_ / "l.png").string() + " --width 4096 --height 4096",
+          "", "ulimit -v " + std::to_string(hi + 32 * 1024) + " && ");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("vireo-fuzzy: internal error: OpenCV(", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("Insufficient memory"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 }  // namespace
