@@ -356,8 +356,9 @@ Result<Definition> from_json(std::string_view text) {
   json j;
   try {
     j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // e.what(): "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+  } catch (const json::exception& e) {
+    // e.what(): "[json.exception.parse_error.101] parse error at line 3, column 5: ...", or
+    // out_of_range.406 for a number beyond a double ("number overflow parsing '1e999'").
     std::string what = e.what();
     const auto p = what.find("] ");
     return Problem{ProblemCode::syntax, "", p == std::string::npos ? what : what.substr(p + 2)};

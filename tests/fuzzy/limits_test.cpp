@@ -212,6 +212,14 @@ TEST(Limits, JsonIntegersAreRangeCheckedBeforeNarrowing) {
             "version: needs a non-negative integer, got -1 [wrong_type]\n");
 }
 
+// A number beyond a double was nlohmann's out_of_range.406, which escaped from_json (found by
+// vireo-fuzz-json).
+TEST(Limits, JsonNumberBeyondADoubleIsASyntaxProblem) {
+  std::string text = pan_with_layout(R"({"count": 3})");
+  EXPECT_EQ(refusal(from_json(with(text, "\"version\": 1", "\"version\": 1e99999"))),
+            "number overflow parsing '1e99999' [syntax]\n");
+}
+
 // ---- File size ---------------------------------------------------------------------------------
 
 TEST(Limits, ReadFileRefusesMoreThanOneMiB) {
