@@ -8,6 +8,8 @@
 
 #include <jpeglib.h>
 
+#include "io/png.h"
+
 namespace vireo::io {
 namespace {
 
@@ -105,7 +107,9 @@ std::string run_decoder(const std::vector<unsigned char>& bytes, Header* h, unsi
 
 }  // namespace
 
-cv::Mat read_jpeg(const std::filesystem::path& file, std::string* error) {
+cv::Mat read_jpeg(const std::filesystem::path& file, std::string* error, cv::Size expected,
+                  cv::Size* header_size) {
+  if (header_size) *header_size = {};
   auto fail = [error](std::string why) {
     if (error) *error = std::move(why);
     return cv::Mat();
@@ -117,12 +121,12 @@ cv::Mat read_jpeg(const std::filesystem::path& file, std::string* error) {
   if (bytes.empty()) return fail("empty file");
   Header h;
   if (std::string why = run_decoder(bytes, &h, nullptr, 0); !why.empty()) return fail(why);
-  // A header may claim up to 65500 x 65500: refuse what no camera of ours gives before
-  // allocating it.
-  constexpr double kMaxPixels = 64e6;
-  if (static_cast<double>(h.width) * h.height > kMaxPixels) {
-    return fail("jpeg: " + std::to_string(h.width) + "x" + std::to_string(h.height) +
-                " is larger than 64 Mpx");
+  // A header may claim up to 65500 x 65500: refuse a size other than the camera's (or, with
+  // none given, what no camera of ours gives) before allocating it.
+  const cv::Size claimed(h.width, h.height);
+  if (header_size) *header_size = claimed;
+  if (std::string problem = image_size_problem(claimed, expected); !problem.empty()) {
+    return fail("jpeg: " + problem);
   }
   cv::Mat image(h.height, h.width, h.channels == 1 ? CV_8UC1 : CV_8UC3);
   if (std::string why = run_decoder(bytes, &h, image.data, image.step); !why.empty()) {

@@ -18,7 +18,9 @@ namespace vireo::io {
 std::string encode_jpeg(const cv::Mat& image, int quality, std::vector<std::uint8_t>& out);
 
 /// Decodes a JPEG file: grey as CV_8UC1, colour as CV_8UC3 BGR. Empty Mat and `error` set on
-/// failure (unreadable file, not a JPEG, corrupt data).
-cv::Mat read_jpeg(const std::filesystem::path& file, std::string* error = nullptr);
+/// failure (unreadable file, not a JPEG, corrupt data, a size as read_png refuses it).
+/// `expected` and `header_size` as for read_png.
+cv::Mat read_jpeg(const std::filesystem::path& file, std::string* error = nullptr,
+                  cv::Size expected = {}, cv::Size* header_size = nullptr);
 
 }  // namespace vireo::io

@@ -50,7 +50,8 @@ bool encode(std::FILE* f, const cv::Mat& image, int color, const PngOptions& o,
   return true;
 }
 
-bool decode(std::FILE* f, cv::Mat& image, std::vector<png_bytep>& rows, std::string& reason) {
+bool decode(std::FILE* f, cv::Mat& image, std::vector<png_bytep>& rows, std::string& reason,
+            cv::Size expected, cv::Size* header_size) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &reason, on_error, on_warning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -61,7 +62,16 @@ bool decode(std::FILE* f, cv::Mat& image, std::vector<png_bytep>& rows, std::str
   png_init_io(png, f);
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
+  // libpng's own limit is 1,000,000 a side, so these fit an int; the pixels are not yet
+  // allocated, and are not if the claim is wrong.
   const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+  const cv::Size claimed(static_cast<int>(w), static_cast<int>(h));
+  if (header_size) *header_size = claimed;
+  if (std::string problem = image_size_problem(claimed, expected); !problem.empty()) {
+    reason = std::move(problem);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   const int color = png_get_color_type(png, info);
   const int depth = png_get_bit_depth(png, info);
   if (depth == 16) png_set_strip_16(png);
@@ -88,6 +98,19 @@ bool decode(std::FILE* f, cv::Mat& image, std::vector<png_bytep>& rows, std::str
 }
 
 }  // namespace
+
+std::string image_size_problem(cv::Size claimed, cv::Size expected) {
+  const auto text = [](cv::Size s) {
+    return std::to_string(s.width) + "x" + std::to_string(s.height);
+  };
+  if (!expected.empty()) {
+    return claimed == expected ? std::string() : text(claimed) + ", expected " + text(expected);
+  }
+  if (static_cast<double>(claimed.width) * claimed.height > kMaxImagePixels) {
+    return text(claimed) + " is larger than 64 Mpx";
+  }
+  return {};
+}
 
 std::string write_png(const std::filesystem::path& file, const cv::Mat& image,
                       const PngOptions& options) {
@@ -116,7 +139,9 @@ std::string write_png(const std::filesystem::path& file, const cv::Mat& image,
   return {};
 }
 
-cv::Mat read_png(const std::filesystem::path& file, std::string* error) {
+cv::Mat read_png(const std::filesystem::path& file, std::string* error, cv::Size expected,
+                 cv::Size* header_size) {
+  if (header_size) *header_size = {};
   File in;
   in.f = std::fopen(file.c_str(), "rb");
   std::string reason;
@@ -129,7 +154,7 @@ cv::Mat read_png(const std::filesystem::path& file, std::string* error) {
     cv::Mat image;
     std::vector<png_bytep> rows;
     reason = "libpng failed";
-    if (decode(in.f, image, rows, reason)) return image;
+    if (decode(in.f, image, rows, reason, expected, header_size)) return image;
   }
   if (error) *error = reason;
   return {};

@@ -20,8 +20,20 @@ struct PngOptions {
 std::string write_png(const std::filesystem::path& file, const cv::Mat& image,
                       const PngOptions& options = {});
 
+/// The most pixels an image file may claim when the caller does not say what size it expects:
+/// a header is 24 bytes, its pixels may be gigabytes, so a claim is checked before allocating.
+constexpr double kMaxImagePixels = 64e6;
+
 /// Reads any PNG as 8-bit: grey (and grey+alpha) as CV_8UC1, colour as CV_8UC3 BGR (alpha and
 /// palettes resolved, 16-bit reduced to the high byte). Empty Mat and `error` set on failure.
-cv::Mat read_png(const std::filesystem::path& file, std::string* error = nullptr);
+/// With `expected` (not empty), a header of any other size is refused before a pixel is
+/// allocated ("100000x100000, expected 640x480"); without it, one above kMaxImagePixels is.
+/// `header_size`, if given, gets the size the header claims (0x0 when no header was read).
+cv::Mat read_png(const std::filesystem::path& file, std::string* error = nullptr,
+                 cv::Size expected = {}, cv::Size* header_size = nullptr);
+
+/// What is wrong with an image file's claimed size: "100000x100000, expected 640x480",
+/// "100000x100000 is larger than 64 Mpx" (no expectation), or "" when it fits.
+std::string image_size_problem(cv::Size claimed, cv::Size expected);
 
 }  // namespace vireo::io

@@ -12,7 +12,8 @@ vireo_test(vireo-test-calibrate
 
 # The tool itself: arguments, files, messages.
 vireo_test(vireo-test-calibrate-tool SOURCES tool_test.cpp
-  DEPS vireo_calibrate_test_support vireo::io opencv_imgproc LABELS integration)
+  DEPS vireo_calibrate_test_support vireo::io vireo_io_test_support opencv_imgproc
+  LABELS integration)
 target_compile_definitions(vireo-test-calibrate-tool PRIVATE
   VIREO_CALIBRATE_PATH="$<TARGET_FILE:vireo-calibrate>")
 add_dependencies(vireo-test-calibrate-tool vireo-calibrate)

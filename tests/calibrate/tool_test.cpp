@@ -17,6 +17,7 @@
 #include "calibrate/synthetic.h"
 #include "io/dataset.h"
 #include "io/png.h"
+#include "io/test_support.h"
 
 namespace vireo::calibrate {
 namespace {
@@ -118,6 +119,8 @@ TEST(CalibrateTool, BadInputGivesOneClearLine) {
   const std::string images = omni_images(d, 3);
   const std::string text = d / "notes.txt";
   std::ofstream(text) << "not an image\n";
+  const std::string huge = d / "huge.png";  // a header claiming 10 GB of pixels (issue 14)
+  io::test::write_png_claiming(huge, 100000, 100000);
   struct Case {
     std::string args, message;
     int code;
@@ -135,6 +138,8 @@ TEST(CalibrateTool, BadInputGivesOneClearLine) {
        1},
       {"stereo --board 8x6 --square 0.04 --left a.png b.png --right c.png -o " + d / "s",
        "vireo-calibrate: --left has 2 images, --right 1: give them in pairs\n", 2},
+      {"omni-mask " + huge + " -o " + d / "m.png",
+       "vireo-calibrate: " + huge + ": cannot read (100000x100000 is larger than 64 Mpx)\n", 2},
       {"omni-mask " + text + " -o " + d / "m.png",
        "vireo-calibrate: " + text + ": not a PNG file (vireo-calibrate reads PNG only)\n", 2},
       {"omni-mask " + d / "omni_0.png" + " -o " + d / "m.png" + " --add-polygon 1,2,3",

@@ -2,7 +2,7 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 add_library(vireo_io_test_support STATIC test_support.cpp)
 target_include_directories(vireo_io_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(vireo_io_test_support PRIVATE vireo_options)
+target_link_libraries(vireo_io_test_support PRIVATE vireo_options vireo::io opencv_core)
 
 vireo_test(vireo-test-io
   SOURCES dataset_test.cpp sim_source_test.cpp sequence_import_test.cpp

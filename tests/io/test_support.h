@@ -31,4 +31,10 @@ std::uint64_t hash_file(const fs::path& p);
 /// Relative path -> hash of every regular file under `dir`.
 std::map<std::string, std::uint64_t> hash_tree(const fs::path& dir);
 
+/// A valid 32x24 grey PNG whose header then claims `width_px` x `height_px` (its CRC fixed, so
+/// libpng believes it): what a corrupt or hostile file looks like to a reader.
+void write_png_claiming(const fs::path& p, std::uint32_t width_px, std::uint32_t height_px);
+/// The same for a baseline JPEG (its SOF0 patched; at most 65535 a side).
+void write_jpeg_claiming(const fs::path& p, std::uint16_t width_px, std::uint16_t height_px);
+
 }  // namespace vireo::io::test
