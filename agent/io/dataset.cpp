@@ -7,6 +7,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "io/jpeg.h"
@@ -51,6 +52,9 @@ const char* const kStateColumns[] = {
 const char* const kPanTiltColumns[] = {"timestamp", "pan", "tilt", "pan_cmd", "tilt_cmd"};
 const char* const kGpsColumns[] = {"timestamp", "p_x", "p_y", "p_z", "v_x", "v_y", "v_z"};
 const char* const kCameraColumns[] = {"timestamp", "filename"};
+
+/// The longest side a sensor.yaml may give (its pixel count is capped by kMaxImagePixels too).
+constexpr int kMaxSensorSidePx = 16384;
 
 struct Failure {
   std::string message;
@@ -244,6 +248,32 @@ std::vector<GpsSample> read_gps(const fs::path& file, const std::string& text) {
   return out;
 }
 
+// Why a data.csv file name is refused, or "". Names stay inside the camera's data/ folder:
+// "/etc/x" or "../../x" would read (and --record-dataset copy) any file the agent can read.
+std::string filename_problem(const std::string& name) {
+  std::string shown;  // control characters (a NUL would cut the path short) as \xNN
+  bool control = false;
+  for (const char ch : name) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      shown += hex;
+      control = true;
+    } else {
+      shown += ch;
+    }
+  }
+  if (control) return shown + " has a control character";
+  if (name.find('\\') != std::string::npos) return name + " has a backslash (the separator is /)";
+  const fs::path p(name);
+  if (p.is_absolute()) return name + " is an absolute path (names are relative to data/)";
+  for (const fs::path& part : p) {
+    if (part == "..") return name + " climbs out of data/ (..)";
+  }
+  return {};
+}
+
 std::vector<FrameRecord> read_camera_csv(const fs::path& file, const std::string& text,
                                          const fs::path& data_dir) {
   CsvChecker c(file, kCameraColumns, 2, {2});
@@ -254,6 +284,9 @@ std::vector<FrameRecord> read_camera_csv(const fs::path& file, const std::string
     f.stamp_ns = c.stamp(r);
     f.filename = r.cells[1];
     if (f.filename.empty()) throw Failure{message(file, r.line, "filename", "empty")};
+    if (std::string why = filename_problem(f.filename); !why.empty()) {
+      throw Failure{message(file, r.line, "filename", why)};
+    }
     std::error_code ec;
     if (!fs::is_regular_file(data_dir / f.filename, ec)) {
       throw Failure{message(file, r.line, "filename", "data/" + f.filename + " does not exist")};
@@ -432,11 +465,21 @@ Result<ParsedSensor, std::string> parse_sensor_yaml(const std::string& text,
     c.body_T_sensor = parse_pose(m, "T_BS");
     c.rate_hz = m.number("rate_hz");
     if (!(c.rate_hz > 0)) m.fail("rate_hz", "must be positive");
+    // Checked as doubles: casting 1e20 or -1e20 to int first is undefined behaviour.
     const std::vector<double> res = m.numbers("resolution", 2);
+    for (int i = 0; i < 2; ++i) {
+      if (!(res[i] >= 1 && res[i] <= kMaxSensorSidePx && res[i] == std::floor(res[i]))) {
+        m.fail("resolution", std::string(i == 0 ? "width" : "height") +
+                                 " must be a whole number of pixels in 1.." +
+                                 std::to_string(kMaxSensorSidePx) + ", got '" +
+                                 m.node("resolution")[i].Scalar() + "'");
+      }
+    }
     c.width = static_cast<int>(res[0]);
     c.height = static_cast<int>(res[1]);
-    if (c.width != res[0] || c.height != res[1] || c.width <= 0 || c.height <= 0) {
-      m.fail("resolution", "expected [width, height] as positive integers");
+    if (static_cast<double>(c.width) * c.height > kMaxImagePixels) {
+      m.fail("resolution",
+             std::to_string(c.width) + "x" + std::to_string(c.height) + " is larger than 64 Mpx");
     }
     const std::string model = m.text("camera_model");
     if (model == "pinhole") {
@@ -723,18 +766,21 @@ Result<DatasetReader, std::string> DatasetReader::open(const fs::path& dir) {
         if (!fs::is_regular_file(mask_path, ec)) {
           throw Failure{message(yaml_path, line, "mask", parsed->mask_file + " does not exist")};
         }
-        cam.info.mask = read_png(mask_path);
+        // Read against the resolution: a mask's header is not trusted with an allocation.
+        const cv::Size size(cam.info.width, cam.info.height);
+        cv::Size claimed;
+        cam.info.mask = read_png(mask_path, nullptr, size, &claimed);
+        if (!claimed.empty() && claimed != size) {
+          throw Failure{message(yaml_path, line, "mask",
+                                parsed->mask_file + " is " + std::to_string(claimed.width) + "x" +
+                                    std::to_string(claimed.height) + ", expected the resolution " +
+                                    std::to_string(size.width) + "x" +
+                                    std::to_string(size.height))};
+        }
         if (cam.info.mask.type() != CV_8UC1) cam.info.mask.release();  // a mask is grey
         if (cam.info.mask.empty()) {
           throw Failure{
               message(yaml_path, line, "mask", parsed->mask_file + " is not a readable image")};
-        }
-        if (cam.info.mask.cols != cam.info.width || cam.info.mask.rows != cam.info.height) {
-          throw Failure{message(yaml_path, line, "mask",
-                                parsed->mask_file + " is " + std::to_string(cam.info.mask.cols) +
-                                    "x" + std::to_string(cam.info.mask.rows) +
-                                    ", expected the resolution " + std::to_string(cam.info.width) +
-                                    "x" + std::to_string(cam.info.height))};
         }
       }
       const fs::path csv = folder / "data.csv";
@@ -862,10 +908,23 @@ std::optional<Event> DatasetReader::next() {
   f.stamp_ns = rec.stamp_ns;
   f.sequence = c;
   const fs::path p = image_path(cam, rec);
+  // Read against sensor.yaml's resolution, so a header claiming 100000 x 100000 is refused
+  // before its pixels are allocated, and the loops only ever see frames of the camera's size.
+  // A bad frame ends the replay (as an unreadable one does): skipping it would leave the
+  // estimates without the row the frame is owed (design.md §3.1).
+  const cv::Size size(cameras_[cam].width, cameras_[cam].height);
+  cv::Size claimed;
   std::string why;
-  f.image = is_jpeg_name(p) ? read_jpeg(p, &why) : read_png(p, &why);
+  f.image =
+      is_jpeg_name(p) ? read_jpeg(p, &why, size, &claimed) : read_png(p, &why, size, &claimed);
   if (f.image.empty()) {
-    error_ = p.string() + ": not a readable image (" + why + ")";
+    if (!claimed.empty() && claimed != size) {
+      error_ = p.string() + ": " + std::to_string(claimed.width) + "x" +
+               std::to_string(claimed.height) + ", sensor.yaml says " + std::to_string(size.width) +
+               "x" + std::to_string(size.height);
+    } else {
+      error_ = p.string() + ": not a readable image (" + why + ")";
+    }
     return std::nullopt;
   }
   return f;

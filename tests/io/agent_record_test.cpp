@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "io/dataset.h"
 #include "io/test_support.h"
 #include "runtime/source_pump.h"
 
@@ -158,6 +159,41 @@ TEST(AgentDataset, RecordingRefusesAnExistingDataset) {
   EXPECT_NE(r.err.find("--record-dataset: " + (a / "mav0").string() + " already exists"),
             std::string::npos)
       << r.err;
+}
+
+// Issue 14: a frame whose PNG header claims 1000000 x 1000000 (libpng's limit, 1 TB of grey) used
+// to be allocated on the source thread, and the cv::Exception ended the agent with
+// std::terminate (100000 x 100000, 10 GB, may even be granted and then filled). Now the replay
+// stops with the file, its size and the camera's, exit code 1, and the estimates before it are
+// kept.
+TEST(AgentDataset, AFrameClaimingAHugeSizeEndsTheReplayWithOneLineNotACrash) {
+  test::TempDir tmp("agent-huge-frame");
+  const fs::path data = tmp.path() / "data", est = tmp.path() / "est";
+  ASSERT_EQ(agent("--source sim --scenario manual --duration 0.5 --speed max --record-dataset " +
+                      data.string() + kScenarios,
+                  tmp)
+                .exit_code,
+            0);
+  auto reader = DatasetReader::open(data);
+  ASSERT_TRUE(reader.ok()) << reader.error();
+  const int omni = camera_index(reader->cameras(), "cam_omni");
+  ASSERT_GE(omni, 0);
+  ASSERT_GE(reader->frames(omni).size(), 4u);
+  const fs::path bad = reader->image_path(omni, reader->frames(omni)[2]);
+  const CameraInfo& cam = reader->cameras()[static_cast<std::size_t>(omni)];
+  test::write_png_claiming(bad, 1000000, 1000000);
+  const AgentRun r =
+      agent("--source dataset:" + data.string() + " --speed max --estimates " + est.string(), tmp);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("vireo-agent: source failed: " + bad.string() + ": 1000000x1000000, " +
+                       "sensor.yaml says " + std::to_string(cam.width) + "x" +
+                       std::to_string(cam.height) + "\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("] stopped\n"), std::string::npos) << r.err;
+  // The two omni frames before the bad one have their attitude rows (and a header).
+  const std::string rows = test::read_file(est / "attitude.csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 3) << rows;
 }
 
 }  // namespace

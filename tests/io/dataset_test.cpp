@@ -352,6 +352,33 @@ std::vector<BadFile> bad_files() {
        cam_csv + ":2: row has 3 columns, expected 2"},
       {"ImageMissing", "mav0/cam_left/data.csv", hdr + "100,100.png\n300,300.png\n",
        cam_csv + ":3: field 'filename': data/300.png does not exist"},
+      // Timestamps are integers of ns: nan, inf, exponents and int64 overflow are refused.
+      {"StampNaN", "mav0/cam_left/data.csv", hdr + "100,100.png\nnan,200.png\n",
+       cam_csv + ":3: field 'timestamp': expected an integer (ns), got 'nan'"},
+      {"StampExponent", "mav0/cam_left/data.csv", hdr + "100,100.png\n2e2,200.png\n",
+       cam_csv + ":3: field 'timestamp': expected an integer (ns), got '2e2'"},
+      {"StampOverflow", "mav0/cam_left/data.csv",
+       hdr + "100,100.png\n9223372036854775808,200.png\n",
+       cam_csv + ":3: field 'timestamp': expected an integer (ns), got '9223372036854775808'"},
+      {"StateStampInf", "mav0/state_groundtruth_estimate0/data.csv",
+       shdr + "100,0,0,-5,1,0,0,0\ninf,0,0,-5,1,0,0,0\n",
+       truth + ":3: field 'timestamp': expected an integer (ns), got 'inf'"},
+      {"StateStampFraction", "mav0/state_groundtruth_estimate0/data.csv",
+       shdr + "100.5,0,0,-5,1,0,0,0\n",
+       truth + ":2: field 'timestamp': expected an integer (ns), got '100.5'"},
+      {"OnboardStampHuge", "mav0/state_onboard0/data.csv", shdr + "1e30,0,0,-5,1,0,0,0\n",
+       "mav0/state_onboard0/data.csv:2: field 'timestamp': expected an integer (ns), got '1e30'"},
+      // File names stay inside data/ (each of these names a file that exists).
+      {"FilenameClimbsOut", "mav0/cam_left/data.csv", hdr + "100,100.png\n200,../data/200.png\n",
+       cam_csv + ":3: field 'filename': ../data/200.png climbs out of data/ (..)"},
+      {"FilenameClimbsOutDeep", "mav0/cam_left/data.csv",
+       hdr + "100,100.png\n200,../../cam_left/data/200.png\n",
+       cam_csv + ":3: field 'filename': ../../cam_left/data/200.png climbs out of data/ (..)"},
+      {"FilenameNul", "mav0/cam_left/data.csv",
+       hdr + "100,100.png\n200,200.png" + std::string(1, '\0') + ".bak\n",
+       cam_csv + ":3: field 'filename': 200.png\\x00.bak has a control character"},
+      {"FilenameBackslash", "mav0/cam_left/data.csv", hdr + "100,100.png\n200,..\\200.png\n",
+       cam_csv + ":3: field 'filename': ..\\200.png has a backslash (the separator is /)"},
       {"StampNotIncreasing", "mav0/cam_left/data.csv", hdr + "100,100.png\n100,200.png\n",
        cam_csv + ":3: field 'timestamp': 100 is not after the previous row's 100"},
       {"CameraCsvMissing", "mav0/cam_left/data.csv", "<delete>",
@@ -376,7 +403,27 @@ std::vector<BadFile> bad_files() {
        yaml + ":1: field 'resolution': missing"},
       {"ResolutionNotIntegers", "mav0/cam_left/sensor.yaml",
        replace_line(kSensorYaml, 8, "resolution: [32.5, 24]"),
-       yaml + ":8: field 'resolution': expected [width, height] as positive integers"},
+       yaml + ":8: field 'resolution': width must be a whole number of pixels in 1..16384, got "
+              "'32.5'"},
+      // Range-checked before the cast to int (1e20 as an int is undefined behaviour).
+      {"ResolutionHuge", "mav0/cam_left/sensor.yaml",
+       replace_line(kSensorYaml, 8, "resolution: [1e20, 24]"),
+       yaml + ":8: field 'resolution': width must be a whole number of pixels in 1..16384, got "
+              "'1e20'"},
+      {"ResolutionIntOverflow", "mav0/cam_left/sensor.yaml",
+       replace_line(kSensorYaml, 8, "resolution: [32, 4294967320]"),
+       yaml + ":8: field 'resolution': height must be a whole number of pixels in 1..16384, got "
+              "'4294967320'"},
+      {"ResolutionNegative", "mav0/cam_left/sensor.yaml",
+       replace_line(kSensorYaml, 8, "resolution: [32, -24]"),
+       yaml + ":8: field 'resolution': height must be a whole number of pixels in 1..16384, got "
+              "'-24'"},
+      {"ResolutionNaN", "mav0/cam_left/sensor.yaml",
+       replace_line(kSensorYaml, 8, "resolution: [.nan, 24]"),
+       yaml + ":8: field 'resolution[0]': expected a number, got '.nan'"},
+      {"ResolutionTooManyPixels", "mav0/cam_left/sensor.yaml",
+       replace_line(kSensorYaml, 8, "resolution: [16384, 16384]"),
+       yaml + ":8: field 'resolution': 16384x16384 is larger than 64 Mpx"},
       {"UnsupportedModel", "mav0/cam_left/sensor.yaml",
        replace_line(kSensorYaml, 9, "camera_model: ds"),
        yaml + ":9: field 'camera_model': unsupported 'ds' (Vireo reads pinhole and omni)"},
@@ -441,6 +488,99 @@ TEST(Dataset, TheValidBaseOfTheBadCasesOpens) {
   auto r = DatasetReader::open(dir.path());
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r->frame_count(), 2u);
+}
+
+TEST(Dataset, AnAbsoluteFileNameIsRefused) {
+  TempDir dir("absolute");
+  make_valid(dir.path());
+  const fs::path csv = dir.path() / "mav0/cam_left/data.csv";
+  const std::string target = (dir.path() / "mav0/cam_left/data/200.png").string();  // exists
+  write_file(csv, "#timestamp [ns],filename\n100,100.png\n200," + target + "\n");
+  auto r = DatasetReader::open(dir.path());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), csv.string() + ":3: field 'filename': " + target +
+                           " is an absolute path (names are relative to data/)");
+}
+
+TEST(Dataset, MaskWhoseHeaderClaimsAHugeSizeIsNamedNotAllocated) {
+  TempDir dir("mask-huge");
+  make_valid(dir.path());
+  write_file(dir.path() / "mav0/cam_left/sensor.yaml",
+             std::string(kSensorYaml) + "mask: mask.png\n");
+  test::write_png_claiming(dir.path() / "mav0/cam_left/mask.png", 100000, 100000);
+  auto r = DatasetReader::open(dir.path());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), (dir.path() / "mav0/cam_left/sensor.yaml").string() +
+                           ":13: field 'mask': mask.png is 100000x100000, expected the resolution "
+                           "32x24");
+}
+
+// --- frames against sensor.yaml's resolution ----------------------------------------------------
+
+// Replays `dir` to the end: the frames it gave, and the reader's error.
+std::pair<int, std::string> replay(const fs::path& dir) {
+  auto r = DatasetReader::open(dir);
+  if (!r.ok()) return {-1, r.error()};
+  int frames = 0;
+  while (auto e = r->next()) frames += std::holds_alternative<Frame>(*e);
+  return {frames, r->error()};
+}
+
+TEST(Dataset, FrameWhoseHeaderClaimsAHugeSizeStopsTheReplayBeforeAllocating) {
+  TempDir dir("frame-huge");
+  make_valid(dir.path());
+  const fs::path bad = dir.path() / "mav0/cam_left/data/200.png";
+  test::write_png_claiming(bad, 1000000, 1000000);  // libpng's limit: 1 TB of grey
+  EXPECT_EQ(replay(dir.path()),
+            std::make_pair(1, bad.string() + ": 1000000x1000000, sensor.yaml says 32x24"));
+  test::write_png_claiming(bad, 100000, 100000);  // 10 GB: may be granted, then filled
+  EXPECT_EQ(replay(dir.path()),
+            std::make_pair(1, bad.string() + ": 100000x100000, sensor.yaml says 32x24"));
+  test::write_png_claiming(bad, 0x7fffffff, 24);  // beyond libpng's own limit
+  const auto [frames, error] = replay(dir.path());
+  EXPECT_EQ(frames, 1);
+  EXPECT_EQ(error.rfind(bad.string() + ": not a readable image (", 0), 0u) << error;
+}
+
+TEST(Dataset, FrameOfAnotherSizeThanTheCameraStopsTheReplay) {
+  TempDir dir("frame-size");
+  make_valid(dir.path());
+  const fs::path bad = dir.path() / "mav0/cam_left/data/200.png";
+  cv::imwrite(bad.string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(1, 2, 3)));
+  EXPECT_EQ(replay(dir.path()),
+            std::make_pair(1, bad.string() + ": 64x48, sensor.yaml says 32x24"));
+}
+
+TEST(Dataset, JpegFramesAreCheckedAgainstTheCameraToo) {
+  TempDir dir("frame-jpeg");
+  make_valid(dir.path());
+  const fs::path cam = dir.path() / "mav0/cam_left";
+  write_file(cam / "data.csv", "#timestamp [ns],filename\n100,100.png\n200,200.jpg\n");
+  test::write_jpeg_claiming(cam / "data/200.jpg", 60000, 60000);
+  EXPECT_EQ(replay(dir.path()), std::make_pair(1, (cam / "data/200.jpg").string() +
+                                                      ": 60000x60000, sensor.yaml says 32x24"));
+  test::write_jpeg_claiming(cam / "data/200.jpg", 64, 48);
+  EXPECT_EQ(replay(dir.path()),
+            std::make_pair(1, (cam / "data/200.jpg").string() + ": 64x48, sensor.yaml says 32x24"));
+  test::write_jpeg_claiming(cam / "data/200.jpg", 32, 24);  // the camera's size: replays
+  EXPECT_EQ(replay(dir.path()), std::make_pair(2, std::string()));
+}
+
+TEST(ReadPng, RefusesAHugeHeaderBeforeAllocating) {
+  TempDir dir("png-huge");
+  const fs::path p = dir.path() / "huge.png";
+  test::write_png_claiming(p, 100000, 100000);
+  std::string why;
+  cv::Size claimed;
+  EXPECT_TRUE(read_png(p, &why, {}, &claimed).empty());
+  EXPECT_EQ(why, "100000x100000 is larger than 64 Mpx");
+  EXPECT_EQ(claimed, cv::Size(100000, 100000));
+  EXPECT_TRUE(read_png(p, &why, cv::Size(32, 24)).empty());
+  EXPECT_EQ(why, "100000x100000, expected 32x24");
+  test::write_png_claiming(p, 32, 24);  // the patch itself keeps a valid file
+  const cv::Mat ok = read_png(p, &why, cv::Size(32, 24), &claimed);
+  EXPECT_EQ(ok.size(), cv::Size(32, 24));
+  EXPECT_EQ(ok.at<std::uint8_t>(0, 0), 7);
 }
 
 TEST(Dataset, MaskOfTheWrongSizeIsNamed) {
