@@ -67,14 +67,16 @@ protocol::Result<std::vector<AttitudeRow>, std::string> read_attitude_csv(const 
   std::vector<AttitudeRow> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
     AttitudeRow row;
+    auto stamp = c.stamp_ns(r, "timestamp_ns");
+    if (!stamp) return stamp.error();
+    row.stamp_ns = *stamp;
     double v[5];
     const char* names[] = {"timestamp_ns", "roll_rad", "pitch_rad", "yaw_rad", "valid"};
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 1; k < 5; ++k) {
       auto x = c.number(r, names[k]);
       if (!x) return x.error();
       v[k] = *x;
     }
-    row.stamp_ns = static_cast<std::int64_t>(v[0]);
     row.roll_rad = v[1];
     row.pitch_rad = v[2];
     row.yaw_rad = v[3];
@@ -98,15 +100,17 @@ protocol::Result<std::vector<StereoRow>, std::string> read_stereo_csv(const std:
   Columns c(*t, path);
   std::vector<StereoRow> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
+    StereoRow row;
+    auto stamp = c.stamp_ns(r, "timestamp_ns");
+    if (!stamp) return stamp.error();
+    row.stamp_ns = *stamp;
     double v[6];
     const char* names[] = {"timestamp_ns", "height_m", "x_m", "y_m", "yaw_rad", "valid"};
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 1; k < 6; ++k) {
       auto x = c.number(r, names[k]);
       if (!x) return x.error();
       v[k] = *x;
     }
-    StereoRow row;
-    row.stamp_ns = static_cast<std::int64_t>(v[0]);
     row.height_m = v[1];
     row.x_m = v[2];
     row.y_m = v[3];

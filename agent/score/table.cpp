@@ -1,6 +1,7 @@
 #include "score/table.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -42,6 +43,21 @@ protocol::Result<Table, std::string> read_table(const std::string& path,
     t.line_of.push_back(number);
   }
   return t;
+}
+
+protocol::Result<std::int64_t, std::string> Columns::stamp_ns(std::size_t r,
+                                                              const std::string& name) const {
+  const auto it = std::find(t_.header.begin(), t_.header.end(), name);
+  const auto c = static_cast<std::size_t>(it - t_.header.begin());
+  const std::string where = path_ + ":" + std::to_string(t_.line_of[r]) + ": " + name + ": ";
+  if (c >= t_.rows[r].size()) return where + "missing";
+  const std::string& text = t_.rows[r][c];
+  std::int64_t v = 0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc{} || p != text.data() + text.size() || v < 0) {
+    return where + "'" + text + "' is not a time (an integer of ns, 0 or more)";
+  }
+  return v;
 }
 
 bool Columns::has(const std::string& name) const {

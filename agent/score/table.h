@@ -3,6 +3,7 @@
 /// columns, then one row per frame. Errors name the file, line and column.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ class Columns {
   /// The number in column `name` (one of the table's) of row `r`; "nan" reads as NaN; otherwise
   /// the reason ("FILE:12: roll_rad: 'x' is not a number").
   protocol::Result<double, std::string> number(std::size_t r, const std::string& name) const;
+  /// A timestamp: a non-negative integer of ns, as the agent writes them; "nan", "inf" or
+  /// "1e30" would be undefined as an int64 ("FILE:12: timestamp_ns: 'nan' is not a time (an
+  /// integer of ns, 0 or more)").
+  protocol::Result<std::int64_t, std::string> stamp_ns(std::size_t r,
+                                                       const std::string& name) const;
   bool has(const std::string& name) const;
 
  private:

@@ -56,17 +56,15 @@ protocol::Result<std::vector<TrackedRow>, std::string> read_tracking_csv(const s
   std::vector<TrackedRow> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
     TrackedRow row;
-    auto stamp = c.number(r, "timestamp_ns");
+    auto stamp = c.stamp_ns(r, "timestamp_ns");
+    if (!stamp) return stamp.error();
     auto u = c.number(r, "u_px");
     auto v = c.number(r, "v_px");
     auto valid = c.number(r, "valid");
-    for (const auto* x : {&stamp, &u, &v, &valid}) {
+    for (const auto* x : {&u, &v, &valid}) {
       if (!*x) return x->error();
     }
-    if (!std::isfinite(*stamp)) {
-      return path + ":" + std::to_string(t->line_of[r]) + ": timestamp_ns: not a time";
-    }
-    row.stamp_ns = static_cast<std::int64_t>(*stamp);
+    row.stamp_ns = *stamp;
     row.valid = *valid == 1;
     row.u_px = *u;
     row.v_px = *v;

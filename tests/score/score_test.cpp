@@ -104,5 +104,35 @@ TEST(Score, CsvErrorsNameFileLineAndField) {
   std::filesystem::remove_all(dir);
 }
 
+// nan, inf, 1e30 or -1 as an int64 stamp would be undefined or meaningless: refused by name.
+TEST(Score, TimestampsMustBeIntegersOfNs) {
+  const auto dir = std::filesystem::temp_directory_path() / "vireo-score-stamps";
+  std::filesystem::create_directories(dir);
+  const auto attitude = (dir / "attitude.csv").string();
+  const auto stereo = (dir / "stereo.csv").string();
+  for (const std::string bad :
+       {"nan", "inf", "-inf", "1e30", "9223372036854775808", "-1", "1.5", ""}) {
+    std::ofstream(attitude) << "timestamp_ns,roll_rad,pitch_rad,yaw_rad,valid\n"
+                               "0,0.1,0.2,0,1\n"
+                            << bad << ",0.1,0.2,0,1\n";
+    auto a = read_attitude_csv(attitude);
+    ASSERT_FALSE(a.ok()) << bad;
+    EXPECT_EQ(a.error(), attitude + ":3: timestamp_ns: '" + bad +
+                             "' is not a time (an integer of ns, 0 or more)");
+    std::ofstream(stereo) << "timestamp_ns,height_m,x_m,y_m,yaw_rad,valid\n"
+                          << bad << ",5,0,0,0,1\n";
+    auto s = read_stereo_csv(stereo);
+    ASSERT_FALSE(s.ok()) << bad;
+    EXPECT_EQ(s.error(), stereo + ":2: timestamp_ns: '" + bad +
+                             "' is not a time (an integer of ns, 0 or more)");
+  }
+  std::ofstream(attitude) << "timestamp_ns,roll_rad,pitch_rad,yaw_rad,valid\n"
+                             "9223372036854775807,0.1,0.2,0,1\n";
+  auto a = read_attitude_csv(attitude);
+  ASSERT_TRUE(a.ok()) << a.error();
+  EXPECT_EQ((*a)[0].stamp_ns, INT64_MAX);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace vireo::score

@@ -102,6 +102,12 @@ TEST(ReadTrackingCsv, ReadsTheAgentsColumnsWithOrWithoutBoxSizes) {
   EXPECT_EQ(read_tracking_csv(bad).error(), bad + ":2: v_px: 'zz' is not a number");
   const std::string no_col = write("t4.csv", "timestamp_ns,u_px,valid\n");
   EXPECT_EQ(read_tracking_csv(no_col).error(), no_col + ":1: no column 'v_px'");
+  // Finite but beyond int64 (the cast would be undefined), and not a time at all.
+  for (const std::string stamp : {"1e30", "nan", "inf", "-5"}) {
+    const std::string huge = write("t5.csv", "timestamp_ns,u_px,v_px,valid\n" + stamp + ",1,2,1\n");
+    EXPECT_EQ(read_tracking_csv(huge).error(), huge + ":2: timestamp_ns: '" + stamp +
+                                                   "' is not a time (an integer of ns, 0 or more)");
+  }
 }
 
 }  // namespace
