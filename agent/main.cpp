@@ -1,11 +1,12 @@
 // vireo-agent: parses the command line and hands over to runtime::Agent.
 #include <cstdio>
+#include <exception>
 
 #include "protocol/auth.h"
 #include "runtime/agent.h"
 #include "runtime/options.h"
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   using namespace vireo;
   auto parsed = runtime::parse_agent_options(argc, argv, VIREO_VERSION);
   if (!parsed.options) {
@@ -34,4 +35,16 @@ int main(int argc, char** argv) {
   }
   runtime::Agent agent(o, key);
   return agent.run();
+}
+
+int main(int argc, char** argv) {
+  // What escapes is a bug, yet still one line and exit code 1 rather than std::terminate.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vireo-agent: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "vireo-agent: internal error: unknown exception\n");
+  }
+  return 1;
 }

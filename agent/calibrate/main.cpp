@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -303,7 +304,7 @@ int run_stereo(const Common& c, const std::vector<std::string>& left,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   CLI::App app("vireo-calibrate: omni and stereo checkerboard calibration, omni masks");
   app.set_version_flag("--version", std::string("vireo-calibrate ") + VIREO_VERSION);
   app.require_subcommand(1);
@@ -354,4 +355,16 @@ int main(int argc, char** argv) {
   if (*omni) return run_omni(omni_opts, omni_images, omni_out, mirror_reversed);
   if (*mask) return run_mask(mask_image, mask_out, polygons, margin_px);
   return run_stereo(stereo_opts, left, right, stereo_out);
+}
+
+int main(int argc, char** argv) {
+  // What escapes is a bug, yet still one line and exit code 1 rather than std::terminate.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vireo-calibrate: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "vireo-calibrate: internal error: unknown exception\n");
+  }
+  return 1;
 }

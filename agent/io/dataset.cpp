@@ -588,7 +588,12 @@ void DatasetWriter::encode_loop() {
     jobs_.pop_front();
     ++busy_;
     lock.unlock();
-    const std::string failed = write_png(job.file, job.image, params);
+    std::string failed;
+    try {  // an exception out of a pool thread would end the process
+      failed = write_png(job.file, job.image, params);
+    } catch (const std::exception& e) {
+      failed = e.what();
+    }
     lock.lock();
     --busy_;
     if (!failed.empty() && !error_) error_ = job.file.string() + ": " + failed;

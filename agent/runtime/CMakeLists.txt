@@ -1,6 +1,6 @@
 vireo_library(runtime
   SOURCES agent.cpp attitude_loop.cpp controller_files.cpp csv_file.cpp loop_meter.cpp
-          loop_worker.cpp options.cpp process_stats.cpp source_pump.cpp stereo_loop.cpp
+          guarded.cpp loop_worker.cpp options.cpp process_stats.cpp source_pump.cpp stereo_loop.cpp
           servo_geometry.cpp telemetry.cpp tracking_loop.cpp
   DEPS vireo::link vireo::io vireo::control vireo::tracking vireo::attitude vireo::stereo
        CLI11::CLI11

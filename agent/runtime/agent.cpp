@@ -14,6 +14,7 @@
 #include "io/sources.h"
 #include "protocol/codec.h"
 #include "runtime/controller_files.h"
+#include "runtime/guarded.h"
 
 namespace vireo::runtime {
 
@@ -192,7 +193,7 @@ int Agent::run() {
     pump_ = std::make_unique<SourcePump>(
         std::move(*factory), pc, [this](const std::string& line) { log(line); },
         [this](int code) {
-          exit_code_ = code;
+          if (code != 0) exit_code_ = code;  // keeps close_loops' 1 after a clean end
           request_stop();
         });
     pump_->on_open = [this](io::FrameSource& source) {
@@ -206,7 +207,13 @@ int Agent::run() {
   }
 
   // The I/O thread runs the io_context; this thread owns it and joins it on the way out.
-  std::thread io_thread([this] { io_.run(); });
+  std::thread io_thread([this] {
+    if (auto what = run_guarded([this] { io_.run(); })) {
+      // The link and timers are gone: stop the rest cleanly below rather than fly on blind.
+      log("vireo-agent: I/O thread: " + *what);
+      exit_code_ = 1;
+    }
+  });
   io_thread.join();
   if (pump_) pump_->stop();
   if (link_) {
@@ -452,18 +459,24 @@ std::string Agent::open_loops(io::FrameSource& source) {
 }
 
 void Agent::close_loops() {
-  for (const std::string& e : {attitude_ ? attitude_->error() : std::string(),
-                               stereo_ ? stereo_->error() : std::string()}) {
-    if (!e.empty()) log("vireo-agent: " + e);
-  }
-  attitude_.reset();
-  stereo_.reset();
   std::shared_ptr<TrackingLoop> t;
   {
     std::lock_guard lock(loops_mutex_);
     t = std::move(tracking_);
   }
-  if (t && !t->error().empty()) log("vireo-agent: " + t->error());
+  // An estimates file that could not be written, or frames a loop threw on: said, and the run
+  // ends with exit code 1 (its estimates are incomplete).
+  std::vector<std::string> errors;
+  if (attitude_) errors.insert(errors.end(), {attitude_->error(), attitude_->failure()});
+  if (stereo_) errors.insert(errors.end(), {stereo_->error(), stereo_->failure()});
+  if (t) errors.insert(errors.end(), {t->error(), t->failure()});
+  for (const std::string& e : errors) {
+    if (e.empty()) continue;
+    log("vireo-agent: " + e);
+    exit_code_ = 1;
+  }
+  attitude_.reset();
+  stereo_.reset();
   // Destroyed here, on the source thread, while the source (its actuators) still exists;
   // an operator command holding a reference finishes first.
 }

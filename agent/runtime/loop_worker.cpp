@@ -1,11 +1,15 @@
 #include "runtime/loop_worker.h"
 
 #include "link/link.h"
+#include "runtime/guarded.h"
 
 namespace vireo::runtime {
 
 LoopWorker::LoopWorker(std::string name, double period_s, bool lockstep)
-    : lockstep_(lockstep), meter_(std::move(name), period_s), thread_([this] { run(); }) {}
+    : lockstep_(lockstep),
+      name_(name),
+      meter_(std::move(name), period_s),
+      thread_([this] { run(); }) {}
 
 LoopWorker::~LoopWorker() {
   {
@@ -47,13 +51,14 @@ void LoopWorker::run() {
     }
     changed_.notify_all();  // a lock-step submit() may go on
     const std::int64_t start = link::steady_now_ns();
-    job();
+    const std::optional<std::string> failed = run_guarded(job);
     const std::int64_t end = link::steady_now_ns();
     {
       std::lock_guard lock(mutex_);
       busy_ = false;
       ++done_;
       meter_.mark(start, end - start);
+      if (failed && failures_++ == 0) first_failure_ = *failed;
     }
     changed_.notify_all();
   }
@@ -67,6 +72,13 @@ protocol::LoopStat LoopWorker::stat(std::int64_t now_ns) const {
 std::uint64_t LoopWorker::dropped() const {
   std::lock_guard lock(mutex_);
   return dropped_;
+}
+
+std::string LoopWorker::failure() const {
+  std::lock_guard lock(mutex_);
+  if (failures_ == 0) return {};
+  return name_ + " loop: " + first_failure_ +
+         (failures_ > 1 ? " (and " + std::to_string(failures_ - 1) + " more frames failed)" : "");
 }
 
 std::uint64_t LoopWorker::done() const {

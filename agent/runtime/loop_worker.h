@@ -9,8 +9,12 @@
 /// servos) also calls wait_idle() after submit() in lock-step, so the command lands before the
 /// next event.
 ///
-/// Thread-safety: submit() and wait_idle() from one thread (the source thread); stat() and
-/// dropped() from any.
+/// A job that throws (a bug in the loop's code, never expected) is caught: the loop goes on with
+/// the next frame, the failure is counted and failure() reports it for the owner to log and to
+/// end the run with exit code 1. One bad frame does not stop a flight's other estimates.
+///
+/// Thread-safety: submit() and wait_idle() from one thread (the source thread); stat(),
+/// dropped(), done() and failure() from any.
 #pragma once
 
 #include <condition_variable>
@@ -42,11 +46,14 @@ class LoopWorker {
   protocol::LoopStat stat(std::int64_t now_ns) const;
   std::uint64_t dropped() const;
   std::uint64_t done() const;
+  /// "" while no job threw; else "attitude loop: <what> (and 2 more frames failed)".
+  std::string failure() const;
 
  private:
   void run();
 
   const bool lockstep_;
+  const std::string name_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::optional<Job> queued_;
@@ -54,6 +61,8 @@ class LoopWorker {
   bool stop_ = false;
   std::uint64_t dropped_ = 0;
   std::uint64_t done_ = 0;
+  std::uint64_t failures_ = 0;
+  std::string first_failure_;
   LoopMeter meter_;  // guarded by mutex_
   std::thread thread_;
 };

@@ -7,6 +7,7 @@
 
 #include "io/dataset.h"
 #include "io/sources.h"
+#include "runtime/guarded.h"
 
 namespace vireo::runtime {
 
@@ -52,11 +53,21 @@ PumpStats SourcePump::stats() const {
 }
 
 void SourcePump::run() {
+  int code = 1;
+  if (auto what = run_guarded([&] { code = run_source(); })) {
+    log_("vireo-agent: source thread: " + *what);
+    code = 1;
+  }
+  actuators_ = nullptr;
+  // A failure is reported even while stopping; a clean end only when the pump ended by itself.
+  if (finished_ && (code != 0 || !stop_)) finished_(code);
+}
+
+int SourcePump::run_source() {
   auto made = factory_();
   if (!made) {
     log_("vireo-agent: " + made.error());
-    if (finished_) finished_(1);
-    return;
+    return 1;
   }
   std::unique_ptr<io::FrameSource> source = std::move(*made);
   if (config_.realtime && !source->live()) {
@@ -68,15 +79,18 @@ void SourcePump::run() {
   if (on_open) {
     if (std::string why = on_open(*source); !why.empty()) {
       log_("vireo-agent: " + why);
-      actuators_ = nullptr;
-      if (finished_ && !stop_) finished_(2);
-      return;
+      return 2;
     }
   }
-  const int code = pump(*source);
+  int code = 1;
+  // Caught here, not only in run(): the consumers are closed while the source still exists.
+  if (auto what = run_guarded([&] { code = pump(*source); })) {
+    log_("vireo-agent: source thread: " + *what);
+    code = 1;
+  }
   if (on_close) on_close();
   actuators_ = nullptr;
-  if (finished_ && !stop_) finished_(code);
+  return code;
 }
 
 int SourcePump::pump(io::FrameSource& source) {

@@ -47,7 +47,9 @@ class SourcePump {
   using Factory = std::function<protocol::Result<std::unique_ptr<io::FrameSource>, std::string>()>;
   using Log = std::function<void(const std::string&)>;
   /// Called once on the pump thread when the pump ends by itself: 0 = source ended or the
-  /// duration was reached, 1 = a failure (logged).
+  /// duration was reached, 1 = a failure (logged), 2 = on_open refused the source. A failure
+  /// (an exception out of the source or a consumer too: "vireo-agent: source thread: <what>")
+  /// is reported even after stop().
   using Finished = std::function<void(int exit_code)>;
 
   SourcePump(Factory factory, PumpConfig config, Log log, Finished finished);
@@ -71,6 +73,7 @@ class SourcePump {
 
  private:
   void run();
+  int run_source();
   int pump(io::FrameSource& source);
 
   Factory factory_;

@@ -35,6 +35,8 @@ class StereoLoop {
   void on_frame(const io::Frame& frame);
   protocol::LoopStat stat(std::int64_t now_ns) const { return worker_->stat(now_ns); }
   std::string error() const { return csv_ ? csv_->error() : std::string(); }
+  /// "" or the frames the loop failed on (LoopWorker::failure).
+  std::string failure() const { return worker_->failure(); }
 
  private:
   StereoLoop(stereo::StereoRig rig, std::string left, std::string right, VisionLoopConfig config,

@@ -76,6 +76,8 @@ class TrackingLoop {
   protocol::LoopStat stat(std::int64_t now_ns) const { return worker_->stat(now_ns); }
   /// The CSV's first write error, if any.
   std::string error() const;
+  /// "" or the frames the loop failed on (LoopWorker::failure).
+  std::string failure() const { return worker_->failure(); }
 
  private:
   TrackingLoop(const io::CameraInfo& camera, const control::ControllerSet& controllers,

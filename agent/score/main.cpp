@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <string>
 
@@ -68,7 +69,7 @@ int score_tracking(const std::string& dataset, const std::string& estimates,
   return 0;
 }
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   CLI::App app("vireo-score: the agent's estimates against a dataset's truth and onboard state");
   app.set_version_flag("--version", std::string("vireo-score ") + VIREO_VERSION);
   app.require_subcommand(0, 1);
@@ -184,4 +185,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  // What escapes is a bug, yet still one line and exit code 1 rather than std::terminate.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vireo-score: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "vireo-score: internal error: unknown exception\n");
+  }
+  return 1;
 }

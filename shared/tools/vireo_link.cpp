@@ -4,6 +4,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include <cstdio>
+#include <exception>
 #include <iostream>
 
 #include "link/link.h"
@@ -94,7 +95,7 @@ int probe(const ProbeOptions& o) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   CLI::App app{"vireo-link: check a running agent's link, print the protocol schema"};
   app.set_version_flag("--version", std::string("vireo-link ") + VIREO_VERSION);
   app.require_subcommand(1);
@@ -133,4 +134,16 @@ int main(int argc, char** argv) {
     return 0;
   }
   return probe(o);
+}
+
+int main(int argc, char** argv) {
+  // What escapes is a bug, yet still one line and exit code 1 rather than std::terminate.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vireo-link: internal error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "vireo-link: internal error: unknown exception\n");
+  }
+  return 1;
 }

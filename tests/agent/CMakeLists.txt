@@ -1,6 +1,8 @@
 # The agent: its command line in-process, then the real vireo-agent process over loopback UDP.
 
 vireo_test(vireo-test-agent-options SOURCES options_test.cpp DEPS vireo::runtime LABELS unit)
+# Issue 14: exceptions escaping the source thread and the loops' workers.
+vireo_test(vireo-test-agent-threads SOURCES thread_failure_test.cpp DEPS vireo::runtime LABELS unit)
 vireo_test(vireo-test-agent-tracking-loop SOURCES tracking_loop_test.cpp DEPS vireo::runtime
            LABELS unit)
 target_compile_definitions(vireo-test-agent-tracking-loop
