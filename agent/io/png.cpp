@@ -67,8 +67,8 @@ bool decode(std::FILE* f, cv::Mat& image, std::vector<png_bytep>& rows, std::str
   const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
   const cv::Size claimed(static_cast<int>(w), static_cast<int>(h));
   if (header_size) *header_size = claimed;
-  if (std::string problem = image_size_problem(claimed, expected); !problem.empty()) {
-    reason = std::move(problem);
+  reason = image_size_problem(claimed, expected);  // no local string in this setjmp frame
+  if (!reason.empty()) {
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
