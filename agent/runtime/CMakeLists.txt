@@ -4,7 +4,7 @@ vireo_library(runtime
           servo_geometry.cpp telemetry.cpp tracking_loop.cpp
   DEPS vireo::link vireo::io vireo::control vireo::tracking vireo::attitude vireo::stereo
        CLI11::CLI11
-  PRIVATE_DEPS opencv_imgproc)
+  PRIVATE_DEPS vireo::fuzzy_io opencv_imgproc)
 # Where --scenario NAME is looked up unless --scenarios-dir says otherwise.
 target_compile_definitions(vireo_runtime
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"

@@ -2,7 +2,8 @@
 
 #include <fstream>
 #include <map>
-#include <sstream>
+
+#include "fuzzy_io/formats.h"
 
 namespace vireo::runtime {
 
@@ -13,12 +14,21 @@ protocol::Result<std::unique_ptr<control::ControllerSet>, std::string> load_cont
   for (std::string_view name : control::kSlotNames) {
     const std::filesystem::path path = dir / (std::string(name) + ".json");
     std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    if (!in || !(text << in.rdbuf())) {
+    // The readers' bound (1 MiB); one byte more tells a larger file without reading all of it.
+    std::string text(fuzzy_io::kMaxFileBytes + 1, '\0');
+    if (in) in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (!in.is_open() || in.bad()) {
       errors += (errors.empty() ? "" : "; ") + path.string() + ": cannot read";
       continue;
     }
-    texts[std::string(name)] = text.str();
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > fuzzy_io::kMaxFileBytes) {
+      errors += (errors.empty() ? "" : "; ") + path.string() + ": more than " +
+                std::to_string(fuzzy_io::kMaxFileBytes) +
+                " bytes: a controller file is at most 1 MiB";
+      continue;
+    }
+    texts[std::string(name)] = std::move(text);
     origins[std::string(name)] = path.string();
   }
   if (!errors.empty()) return errors;

@@ -31,3 +31,9 @@ vireo_test(vireo-test-agent-telemetry SOURCES telemetry_test.cpp
            LABELS integration)
 target_compile_definitions(vireo-test-agent-telemetry
   PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")
+
+# --controllers DIR read with the controller readers' size bound (issue 14).
+vireo_test(vireo-test-agent-controller-files SOURCES controller_files_test.cpp
+           DEPS vireo_agent_test_support vireo::runtime LABELS unit)
+target_compile_definitions(vireo-test-agent-controller-files
+  PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")
