@@ -2,12 +2,18 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # vireo_test(NAME SOURCES ... DEPS ...): one gtest binary, its tests discovered by ctest.
+# vireo_test(NAME SOURCES ... DEPS ... LABELS ... [TIMEOUT S]): TIMEOUT replaces ctest's default
+# (./vireo test: 300 s) for tests that fly long flights (slower under the sanitizers).
 function(vireo_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE vireo_options GTest::gtest GTest::gtest_main ${ARG_DEPS})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}")
+  set(properties LABELS "${ARG_LABELS}")
+  if(ARG_TIMEOUT)
+    list(APPEND properties TIMEOUT ${ARG_TIMEOUT})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ${properties})
 endfunction()
 
 add_subdirectory(geometry)
