@@ -5,6 +5,7 @@
 #include "protocol/auth.h"
 #include "runtime/agent.h"
 #include "runtime/options.h"
+#include "tools/guarded_main.h"
 
 static int run(int argc, char** argv) {
   using namespace vireo;
@@ -38,13 +39,5 @@ static int run(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  // What escapes is a bug, yet still one line and exit code 1 rather than std::terminate.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "vireo-agent: internal error: %s\n", e.what());
-  } catch (...) {
-    std::fprintf(stderr, "vireo-agent: internal error: unknown exception\n");
-  }
-  return 1;
+  return vireo::tools::guarded_main("vireo-agent", run, argc, argv);
 }

@@ -19,6 +19,7 @@
 #include "calibrate/sensor.h"
 #include "calibrate/stereo.h"
 #include "io/png.h"
+#include "tools/guarded_main.h"
 
 namespace {
 
@@ -358,13 +359,5 @@ static int run(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  // What escapes is a bug, yet still one line and exit code 1 rather than std::terminate.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "vireo-calibrate: internal error: %s\n", e.what());
-  } catch (...) {
-    std::fprintf(stderr, "vireo-calibrate: internal error: unknown exception\n");
-  }
-  return 1;
+  return vireo::tools::guarded_main("vireo-calibrate", run, argc, argv);
 }

@@ -13,6 +13,7 @@
 #include "io/sequence_import.h"
 #include "score/score.h"
 #include "score/tracking_score.h"
+#include "tools/guarded_main.h"
 
 namespace {
 
@@ -188,13 +189,5 @@ static int run(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  // What escapes is a bug, yet still one line and exit code 1 rather than std::terminate.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "vireo-score: internal error: %s\n", e.what());
-  } catch (...) {
-    std::fprintf(stderr, "vireo-score: internal error: unknown exception\n");
-  }
-  return 1;
+  return vireo::tools::guarded_main("vireo-score", run, argc, argv);
 }

@@ -20,6 +20,7 @@
 #include "fuzzy/rule_text.h"
 #include "fuzzy/validate.h"
 #include "fuzzy_io/formats.h"
+#include "tools/guarded_main.h"
 
 namespace {
 
@@ -492,15 +493,6 @@ int surface(const SurfaceOptions& o) {
   return 0;
 }
 
-/// One line of an exception's text (OpenCV's end in a newline).
-std::string one_line(std::string s) {
-  for (char& ch : s) {
-    if (ch == '\n' || ch == '\r') ch = ' ';
-  }
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
-
 int run(int argc, char** argv) {
   CLI::App app{
       "vireo-fuzzy: evaluate, convert, check and plot fuzzy controllers (.json, .fll, .fis)"};
@@ -576,14 +568,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Bad input is reported where it is found, as above. Whatever still escapes (memory exhausted,
-  // a library's exception) ends here as one line and exit code 1, never std::terminate's abort.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: internal error: %s\n", kTool, one_line(e.what()).c_str());
-  } catch (...) {
-    std::fprintf(stderr, "%s: internal error: an exception of unknown type\n", kTool);
-  }
-  return 1;
+  return vireo::tools::guarded_main(kTool, run, argc, argv);
 }

@@ -9,6 +9,7 @@
 
 #include "link/link.h"
 #include "schema_doc.h"
+#include "tools/guarded_main.h"
 
 namespace {
 
@@ -137,13 +138,5 @@ static int run(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  // What escapes is a bug, yet still one line and exit code 1 rather than std::terminate.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "vireo-link: internal error: %s\n", e.what());
-  } catch (...) {
-    std::fprintf(stderr, "vireo-link: internal error: unknown exception\n");
-  }
-  return 1;
+  return vireo::tools::guarded_main("vireo-link", run, argc, argv);
 }
