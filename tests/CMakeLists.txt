@@ -1,13 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# vireo_test(NAME SOURCES ... DEPS ...): one gtest binary, its tests discovered by ctest.
+# vireo_test(NAME SOURCES ... DEPS ... [LABELS ...] [TIMEOUT SECONDS]): one gtest binary, its
+# tests discovered by ctest. TIMEOUT overrides ctest's default (--timeout) for its tests.
 function(vireo_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE vireo_options GTest::gtest GTest::gtest_main ${ARG_DEPS})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}")
+  if(ARG_TIMEOUT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
+                         PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
 endfunction()
 
 add_subdirectory(geometry)

@@ -149,9 +149,15 @@ std::vector<TrackingState> GroundStation::tracking_states() const {
   return tracking_;
 }
 
-std::vector<std::vector<std::uint8_t>> GroundStation::thumbnails() const {
+std::vector<std::vector<std::uint8_t>> GroundStation::thumbnails(std::size_t from) const {
   std::lock_guard lock(mutex_);
-  return thumbnails_;
+  if (from >= thumbnails_.size()) return {};
+  return {thumbnails_.begin() + static_cast<std::ptrdiff_t>(from), thumbnails_.end()};
+}
+
+std::vector<CommandOutcome> GroundStation::outcomes() const {
+  std::lock_guard lock(mutex_);
+  return outcomes_;
 }
 
 std::uint32_t GroundStation::send_transfer(ContentKind content, std::vector<std::uint8_t> data) {

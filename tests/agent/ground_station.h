@@ -90,8 +90,10 @@ class GroundStation {
   std::vector<protocol::VehicleState> vehicle_states() const;
   /// Every TrackingState received, in arrival order.
   std::vector<protocol::TrackingState> tracking_states() const;
-  /// Every completed thumbnail_jpeg transfer's bytes, in arrival order.
-  std::vector<std::vector<std::uint8_t>> thumbnails() const;
+  /// Every completed thumbnail_jpeg transfer's bytes, in arrival order, from the `from`th on.
+  std::vector<std::vector<std::uint8_t>> thumbnails(std::size_t from = 0) const;
+  /// Every command outcome the link reported, in order.
+  std::vector<protocol::CommandOutcome> outcomes() const;
   /// Sends a chunked transfer to the agent; returns its transfer id.
   std::uint32_t send_transfer(protocol::ContentKind content, std::vector<std::uint8_t> data);
 
