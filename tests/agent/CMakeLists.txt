@@ -7,7 +7,7 @@ target_compile_definitions(vireo-test-agent-tracking-loop
   PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")
 
 # Test support shared by the process-level tests: spawning the agent, a test ground station.
-add_library(vireo_agent_test_support STATIC agent_process.cpp ground_station.cpp)
+add_library(vireo_agent_test_support STATIC agent_process.cpp ground_station.cpp lossy_proxy.cpp)
 target_include_directories(vireo_agent_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(vireo_agent_test_support PUBLIC vireo::link PRIVATE vireo_options)
 target_compile_definitions(vireo_agent_test_support
@@ -28,4 +28,11 @@ vireo_test(vireo-test-agent-telemetry SOURCES telemetry_test.cpp
            DEPS vireo_agent_test_support vireo::control opencv_core opencv_imgcodecs
            LABELS integration)
 target_compile_definitions(vireo-test-agent-telemetry
+  PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")
+# Issue 14: about 2.5 minutes over a lossy link (a proxy dropping, duplicating and reordering
+# 20 % each way) with thumbnails, tracking and controller changes; ~3 minutes of wall time.
+vireo_test(vireo-test-agent-lossy-soak SOURCES lossy_soak_test.cpp
+           DEPS vireo_agent_test_support vireo::control opencv_core opencv_imgcodecs
+           LABELS integration TIMEOUT 270)
+target_compile_definitions(vireo-test-agent-lossy-soak
   PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")

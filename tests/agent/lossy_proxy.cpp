@@ -82,6 +82,11 @@ ProxyDirectionStats LossyProxy::to_ground() const {
   return down_.stats;
 }
 
+void LossyProxy::set_faulty(bool on) {
+  std::lock_guard lock(mutex_);
+  faulty_ = on;
+}
+
 bool LossyProxy::chance(Direction& d, double p) {
   return p > 0 && std::uniform_real_distribution<double>(0, 1)(d.rng) < p;
 }
@@ -90,13 +95,20 @@ void LossyProxy::send(Direction& d, const std::vector<std::uint8_t>& bytes, int 
   for (int i = 0; i < copies; ++i) {
     // Non-blocking; a full socket buffer is one more loss, as on a real link.
     if (::sendto(d.out_fd, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&d.to),
-                 sizeof d.to) >= 0) {
+                 sizeof d.to) >= 0 &&
+        faulty_) {
       ++d.stats.sent;
     }
   }
 }
 
 void LossyProxy::forward(Direction& d, const std::uint8_t* data, std::size_t n) {
+  if (!faulty_) {
+    for (const Held& h : d.held) send(d, h.bytes, h.copies);
+    d.held.clear();
+    send(d, {data, data + n}, 1);
+    return;
+  }
   ++d.stats.received;
   if (chance(d, faults_.loss)) {
     ++d.stats.dropped;

@@ -46,6 +46,8 @@ class LossyProxy {
   LossyProxy(const LossyProxy&) = delete;
   LossyProxy& operator=(const LossyProxy&) = delete;
 
+  /// Faults on (the default) or off: off, datagrams pass straight through, uncounted (set-up).
+  void set_faulty(bool on);
   /// The loopback port the ground station sends to.
   std::uint16_t port() const { return front_port_; }
   ProxyDirectionStats to_agent() const;
@@ -79,6 +81,7 @@ class LossyProxy {
   mutable std::mutex mutex_;  ///< guards the directions' stats (and GS address)
   Direction up_;              ///< ground station -> agent
   Direction down_;            ///< agent -> ground station
+  bool faulty_ = true;        ///< guarded by mutex_
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
