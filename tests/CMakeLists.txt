@@ -1,9 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# vireo_test(NAME SOURCES ... DEPS ...): one gtest binary, its tests discovered by ctest.
-# vireo_test(NAME SOURCES ... DEPS ... LABELS ... [TIMEOUT S]): TIMEOUT replaces ctest's default
-# (./vireo test: 300 s) for tests that fly long flights (slower under the sanitizers).
+# vireo_test(NAME SOURCES ... DEPS ... LABELS ... [TIMEOUT S]): one gtest binary, its tests
+# discovered by ctest. TIMEOUT replaces ctest's default (./vireo test: 300 s) for long tests.
 function(vireo_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
