@@ -264,6 +264,9 @@ std::string format_expr(const Expr& e) {
       if (e.operands.empty()) return "not ()";
       const Expr& inner = e.operands.front();
       if (inner.kind == Expr::Kind::is) return inner.variable + " is not " + inner.term;
+      // 'not' binds tighter than 'and'/'or', so a negation needs no parentheses; adding them
+      // would nest the text deeper than the rule (kMaxRuleNesting counts both).
+      if (inner.kind == Expr::Kind::negation) return "not " + format_expr(inner);
       return std::string("not (") + format_expr(inner) + ")";
     }
     case Expr::Kind::all_of:

@@ -102,6 +102,22 @@ TEST(ParseRule, NestingOf64IsRead) {
   EXPECT_EQ(depth, 64);
 }
 
+// What the parser reads, the formatter writes back within the nesting bound: a chain of 'not's
+// is written without parentheses (vireo-fuzz-rule found 'not (not (...))', twice as deep).
+TEST(FormatRule, NegationsAreWrittenWithoutParenthesesSoTheTextNestsNoDeeper) {
+  const auto three = parse_rule("if not not not x is a then y is b");
+  ASSERT_TRUE(three.ok());
+  EXPECT_EQ(format_rule(*three), "if not not x is not a then y is b");
+  const auto deepest =
+      parse_rule("if " + repeat("not ", 32) + "x is " + repeat("not ", 32) + "a then y is b");
+  ASSERT_TRUE(deepest.ok());
+  const std::string text = format_rule(*deepest);
+  const auto again = parse_rule(text);
+  ASSERT_TRUE(again.ok()) << again.problems().front().message;
+  EXPECT_EQ(format_rule(*again), text);
+  EXPECT_EQ(again->antecedent, deepest->antecedent);
+}
+
 TEST(FormatRule, WritesCanonicalTextThatReadsBack) {
   for (const char* text : {
            "if err_px is NB and derr_px is ZE then move_cnt is NB",
