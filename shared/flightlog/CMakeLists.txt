@@ -3,6 +3,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 find_package(ZLIB REQUIRED)
 vireo_library(flightlog
-  SOURCES bytes.cpp chunk.cpp indexed_reader.cpp parse.cpp serialize.cpp stream_reader.cpp
+  SOURCES bytes.cpp chunk.cpp indexed_reader.cpp parse.cpp serialize.cpp stream_reader.cpp writer.cpp
           walk.cpp
   PRIVATE_DEPS PkgConfig::ZSTD ZLIB::ZLIB)

@@ -13,3 +13,4 @@ vireo_test(flightlog_rebuilt_suite_test SOURCES rebuilt_suite_test.cpp
            DEPS vireo_flightlog_test_support LABELS unit)
 target_compile_definitions(flightlog_rebuilt_suite_test
                            PRIVATE VIREO_MCAP_CONFORMANCE_DIR="${VIREO_MCAP_CONFORMANCE_DIR}")
+vireo_test(flightlog_writer_test SOURCES writer_test.cpp DEPS vireo::flightlog LABELS unit)
