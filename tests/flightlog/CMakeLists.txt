@@ -14,3 +14,5 @@ vireo_test(flightlog_rebuilt_suite_test SOURCES rebuilt_suite_test.cpp
 target_compile_definitions(flightlog_rebuilt_suite_test
                            PRIVATE VIREO_MCAP_CONFORMANCE_DIR="${VIREO_MCAP_CONFORMANCE_DIR}")
 vireo_test(flightlog_writer_test SOURCES writer_test.cpp DEPS vireo::flightlog LABELS unit)
+vireo_test(flightlog_reader_errors_test SOURCES reader_errors_test.cpp DEPS vireo::flightlog
+           LABELS unit)
