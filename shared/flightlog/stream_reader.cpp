@@ -51,8 +51,14 @@ class StreamReader {
     if (auto* end = std::get_if<DataEnd>(&record)) {
       if (auto error = check_data_crc(framed.offset, *end)) return error;
       summary_start_ = framed.end();
+      seen_data_end_ = true;
     }
     if (auto* footer = std::get_if<Footer>(&record)) {
+      // The specification requires it; without this a damaged DataEnd opcode would hide the
+      // data section from its CRC.
+      if (!seen_data_end_) {
+        return at_offset(framed.offset, "Footer record: no DataEnd record ends the data section");
+      }
       if (auto error = check_summary_crc(framed.offset, *footer)) return error;
       if (auto error = check_trailing_magic(pos)) return error;
       pos += sizeof(kMagic);
@@ -119,6 +125,7 @@ class StreamReader {
   std::span<const uint8_t> file_;
   StreamedFile& out_;
   uint64_t summary_start_ = 0;  // end of DataEnd: where a summary would begin
+  bool seen_data_end_ = false;
   bool done_ = false;
 };
 

@@ -101,6 +101,11 @@ TEST(FlightlogReaderErrors, DataSectionCrcMismatch) {
                 std::to_string(crc32_of(with_magic({Header{}}, false))) + ")");
 }
 
+TEST(FlightlogReaderErrors, FooterWithoutDataEnd) {
+  EXPECT_EQ(streamed_error(with_magic({Header{}, Footer{}})),
+            "offset 25: Footer record: no DataEnd record ends the data section");
+}
+
 TEST(FlightlogReaderErrors, SummaryCrcMismatchIsCaughtByBothReaders) {
   Bytes file;
   Writer writer(vector_sink(file), WriterOptions{});

@@ -194,5 +194,16 @@ TEST(FlightlogWriter, EveryTruncationReadsStreamedToAPrefixOfTheMessages) {
   EXPECT_EQ(most_messages, messages.size());  // cuts in the summary keep every message
 }
 
+TEST(FlightlogWriter, EveryFlippedBitIsCaughtByTheStreamedReader) {
+  // The data section CRC, chunk CRCs, the summary CRC and the magic together cover every byte.
+  const Bytes file = write_file(sample_messages(12));
+  for (size_t at = 0; at < file.size(); ++at) {
+    Bytes bad = file;
+    bad[at] ^= 0x10;
+    EXPECT_TRUE(read_streamed(bad).error) << "flip at " << at;
+    (void)read_indexed(bad);  // need not notice flips in chunks it skips, but must not crash
+  }
+}
+
 }  // namespace
 }  // namespace vireo::flightlog
