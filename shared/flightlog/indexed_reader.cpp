@@ -5,6 +5,8 @@
 #include <exception>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "flightlog/bytes.h"
 #include "flightlog/chunk.h"
@@ -26,16 +28,17 @@ class IndexedReader {
     if (footer_.summary_start != 0) {
       if (auto error = read_summary()) return *error;
     }
-    std::stable_sort(out_.chunk_indexes.begin(), out_.chunk_indexes.end(),
-                     [](const ChunkIndex& a, const ChunkIndex& b) {
-                       return a.chunk_start_offset < b.chunk_start_offset;
+    // Chunks in file order, so that messages with equal log times stay in file order.
+    std::stable_sort(chunk_indexes_.begin(), chunk_indexes_.end(),
+                     [](const auto& a, const auto& b) {
+                       return a.first.chunk_start_offset < b.first.chunk_start_offset;
                      });
-    if (out_.chunk_indexes.empty()) {
+    if (chunk_indexes_.empty()) {
       if (auto error = read_unindexed()) return *error;
-    } else {
-      for (const ChunkIndex& index : out_.chunk_indexes) {
-        if (auto error = read_chunk(index)) return *error;
-      }
+    }
+    for (const auto& [index, record_offset] : chunk_indexes_) {
+      if (auto error = read_chunk(index, record_offset)) return *error;
+      out_.chunk_indexes.push_back(index);
     }
     finish();
     return std::move(out_);
@@ -80,7 +83,7 @@ class IndexedReader {
       if (!framed) return framed.error();
       auto parsed = parse_framed(*framed);
       if (!parsed) return parsed.error();
-      if (parsed->has_value()) take_summary_record(std::move(**parsed));
+      if (parsed->has_value()) take_summary_record(std::move(**parsed), framed->offset);
     }
     return std::nullopt;
   }
@@ -96,10 +99,11 @@ class IndexedReader {
                          " does not match the summary (" + std::to_string(crc) + ")");
   }
 
-  void take_summary_record(Record&& record) {
+  void take_summary_record(Record&& record, uint64_t offset) {
     if (auto* s = std::get_if<Schema>(&record)) take_schema(std::move(*s));
     if (auto* c = std::get_if<Channel>(&record)) channels_.emplace(c->id, std::move(*c));
-    if (auto* i = std::get_if<ChunkIndex>(&record)) out_.chunk_indexes.push_back(std::move(*i));
+    if (auto* i = std::get_if<ChunkIndex>(&record))
+      chunk_indexes_.emplace_back(std::move(*i), offset);
     if (auto* a = std::get_if<AttachmentIndex>(&record)) {
       out_.attachment_indexes.push_back(std::move(*a));
     }
@@ -127,14 +131,13 @@ class IndexedReader {
     return std::nullopt;
   }
 
-  std::optional<Error> read_chunk(const ChunkIndex& index) {
+  std::optional<Error> read_chunk(const ChunkIndex& index, uint64_t record_offset) {
     const std::string where =
         "ChunkIndex record for the chunk at " + std::to_string(index.chunk_start_offset) + ": ";
     if (index.chunk_start_offset >= footer_offset_ ||
         index.chunk_length > footer_offset_ - index.chunk_start_offset) {
-      return at_offset(footer_.summary_start, where + "chunk_length " +
-                                                  std::to_string(index.chunk_length) +
-                                                  " runs past the data section");
+      return at_offset(record_offset, where + "chunk_length " + std::to_string(index.chunk_length) +
+                                          " runs past the data section");
     }
     size_t pos = static_cast<size_t>(index.chunk_start_offset);
     auto framed = next_framed(file_, pos, 0, "file");
@@ -177,6 +180,7 @@ class IndexedReader {
   uint64_t footer_offset_ = 0;
   std::map<uint16_t, Schema> schemas_;
   std::map<uint16_t, Channel> channels_;
+  std::vector<std::pair<ChunkIndex, uint64_t>> chunk_indexes_;  // with the record's offset
   IndexedFile out_;
 };
 

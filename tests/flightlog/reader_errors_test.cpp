@@ -151,11 +151,13 @@ TEST(FlightlogReaderErrors, ChunkIndexPointingPastTheFile) {
   ChunkIndex index;
   index.chunk_start_offset = 1'000'000;
   const uint64_t summary_start = kAfterHeader + 13;  // after DataEnd
-  const Bytes file = with_magic({Header{}, DataEnd{}, index, Footer{summary_start, 0, 0}});
+  // A 24-byte Schema first, so that the ChunkIndex record is at 38 + 24 = 62.
+  const Bytes file =
+      with_magic({Header{}, DataEnd{}, Schema{1, "s", "", {}}, index, Footer{summary_start, 0, 0}});
   const Result<IndexedFile> indexed = read_indexed(file);
   ASSERT_FALSE(indexed.ok());
   EXPECT_EQ(indexed.error().message,
-            "offset 38: ChunkIndex record for the chunk at 1000000: chunk_length 0 runs past the "
+            "offset 62: ChunkIndex record for the chunk at 1000000: chunk_length 0 runs past the "
             "data section");
 }
 
