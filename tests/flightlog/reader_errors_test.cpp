@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "flightlog/bytes.h"
+#include "flightlog/chunk.h"
 #include "flightlog/codec.h"
 #include "flightlog/indexed_reader.h"
 #include "flightlog/stream_reader.h"
@@ -73,6 +74,30 @@ TEST(FlightlogReaderErrors, ChunkCompressedSizePastTheEndOfTheRecord) {
   EXPECT_EQ(streamed_error(file),
             "offset 25: Chunk record: compressed size 16959 runs past the end of the record (2 "
             "bytes remain)");
+}
+
+Chunk zstd_chunk(uint64_t claimed_size) {
+  Chunk chunk;
+  chunk.compression = "zstd";
+  chunk.uncompressed_size = claimed_size;
+  chunk.records = zstd_compress(Bytes(100, 7), 3);
+  return chunk;
+}
+
+TEST(FlightlogReaderErrors, ZstdSizesMustMatchTheClaim) {
+  EXPECT_EQ(streamed_error(with_magic({Header{}, zstd_chunk(50)})),
+            "offset 25: Chunk record: zstd data decompresses to more than uncompressed_size 50");
+  EXPECT_EQ(streamed_error(with_magic({Header{}, zstd_chunk(200)})),
+            "offset 25: Chunk record: zstd data decompresses to 100 bytes, uncompressed_size says "
+            "200");
+  EXPECT_EQ(streamed_error(with_magic({Header{}, zstd_chunk(uint64_t{1} << 40)})),
+            "offset 25: Chunk record: uncompressed_size 1099511627776 is over the 1073741824-byte "
+            "limit");
+  Chunk garbage = zstd_chunk(100);
+  garbage.records = {1, 2, 3};
+  EXPECT_EQ(
+      streamed_error(with_magic({Header{}, garbage})).rfind("offset 25: Chunk record: zstd: ", 0),
+      0u);
 }
 
 TEST(FlightlogReaderErrors, ChunkCrcMismatch) {
