@@ -46,8 +46,11 @@ foreach(input IN ITEMS "sensor_yaml:0" "scenario:1" "png:2" "jpeg:3" "dataset_cs
   vireo_fuzz_target(${target_name} io_fuzz.cpp DEPS vireo::io vireo::sim opencv_core
                     DEFINES VIREO_FUZZ_INPUT=${index})
 endforeach()
+# The flight log reader (issue 17).
+vireo_fuzz_target(vireo-fuzz-mcap mcap_fuzz.cpp DEPS vireo::flightlog)
 add_executable(vireo-fuzz-file-seeds make_file_seeds.cpp)
-target_link_libraries(vireo-fuzz-file-seeds PRIVATE vireo_options vireo::io vireo::fuzzy_io)
+target_link_libraries(vireo-fuzz-file-seeds PRIVATE vireo_options vireo::io vireo::fuzzy_io
+                                                    vireo::flightlog)
 target_compile_definitions(vireo-fuzz-file-seeds PRIVATE
   VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"
   VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers"
@@ -61,7 +64,7 @@ set(seeds "${CMAKE_CURRENT_BINARY_DIR}/seeds")
 add_test(NAME Fuzz.SeedCorpora COMMAND sh -c "$<TARGET_FILE:vireo-fuzz-seeds> ${seeds}/decoder \
   && $<TARGET_FILE:vireo-fuzz-file-seeds> ${seeds}")
 set_tests_properties(Fuzz.SeedCorpora PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS fuzz)
-foreach(what IN ITEMS decoder json fll fis rule sensor_yaml scenario png jpeg dataset_csv)
+foreach(what IN ITEMS decoder json fll fis rule sensor_yaml scenario png jpeg dataset_csv mcap)
   string(REPLACE "_" "-" target_name "vireo-fuzz-${what}")
   set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus/${what}")
   add_test(NAME Fuzz.${what}FindsNothing

@@ -1,14 +1,16 @@
 // vireo-fuzz-file-seeds DIR: the seed corpora of the file-reader fuzz targets, from real files:
 // the controllers in resources/controllers and the other tools' files in tests/fuzzy/data, their
 // rules one per file, the scenarios in resources/scenarios, and a dataset the simulator records
-// (its sensor.yaml files and CSV files, and small crops of its frames as PNG and JPEG).
-//   DIR/{json,fll,fis,rule,sensor_yaml,scenario,png,jpeg,dataset_csv}/
+// (its sensor.yaml files and CSV files, and small crops of its frames as PNG and JPEG), and small
+// flight logs from the MCAP writer.
+//   DIR/{json,fll,fis,rule,sensor_yaml,scenario,png,jpeg,dataset_csv,mcap}/
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "flightlog/writer.h"
 #include "fuzzy/rule_text.h"
 #include "fuzzy_io/formats.h"
 #include "io/dataset.h"
@@ -85,6 +87,32 @@ bool dataset_seeds(const fs::path& out) {
   return frames > 0;
 }
 
+// Small flight logs from the writer: zstd and stored chunks, two channels, an attachment and
+// metadata, so that every record type is in the corpus.
+void mcap_seeds(const fs::path& out) {
+  for (const bool compress : {true, false}) {
+    flightlog::Bytes file;
+    flightlog::WriterOptions o;
+    o.compress = compress;
+    flightlog::Writer w(flightlog::vector_sink(file), o);
+    const std::string schema = R"({"type":"object","properties":{"x_m":{"type":"number"}}})";
+    const auto sid =
+        w.add_schema("vireo.Test", "jsonschema", flightlog::Bytes(schema.begin(), schema.end()));
+    const auto a = w.add_channel("/a", "json", sid, {{"unit", "m"}});
+    const auto b = w.add_channel("/b", "json", sid);
+    for (std::uint32_t i = 0; i < 12; ++i) {
+      const std::string json = "{\"x_m\":" + std::to_string(i) + "}";
+      w.write_message({i % 3 ? a : b, i, 1'000'000'000ull + i * 200'000'000ull, 0,
+                       flightlog::Bytes(json.begin(), json.end())});
+    }
+    w.write_attachment({1'500'000'000ull, 0, "pan.json", "application/json", {'{', '}'}, 0});
+    w.write_metadata({"vireo", {{"agent_version", "0.1.0"}}});
+    w.finish();
+    put(out / "mcap" / (compress ? "zstd.mcap" : "stored.mcap"),
+        std::string(file.begin(), file.end()));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -109,11 +137,13 @@ int main(int argc, char** argv) {
   }
   for (const auto& e : fs::directory_iterator(VIREO_FUZZY_DATA_DIR)) {
     const std::string ext = e.path().extension().string();
-    if (ext == ".fll" || ext == ".fis") put(out / ext.substr(1) / e.path().filename(), slurp(e.path()));
+    if (ext == ".fll" || ext == ".fis")
+      put(out / ext.substr(1) / e.path().filename(), slurp(e.path()));
   }
   for (const auto& e : fs::directory_iterator(VIREO_SCENARIO_DIR)) {
     put(out / "scenario" / e.path().filename(), slurp(e.path()));
   }
+  mcap_seeds(out);
   if (rules == 0 || !dataset_seeds(out)) {
     std::fprintf(stderr, "vireo-fuzz-file-seeds: could not make every corpus in %s\n", argv[1]);
     return 1;
