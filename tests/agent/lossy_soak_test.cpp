@@ -55,6 +55,11 @@ constexpr std::uint64_t kHistory = 32;  // versions a controller slot keeps (Con
 // (82.4 -> 82.5 MiB; flat over the last 100 s). Without the full controller histories it was
 // +1.6 MiB, their ~50 KB a version filling up; a thumbnail (10 KB) kept per frame would be
 // +6 MiB a minute. 4 MiB leaves room for a starved agent's queues on a loaded machine.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;  // this test and the agent were built with ASan
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
 constexpr std::uint64_t kRssGrowthBound = 4ull << 20;
 
 std::string read_text(const std::filesystem::path& p) {
@@ -490,7 +495,14 @@ TEST_F(LossySoak, TwentyPercentLossDuplicationAndReorderingBothWays) {
   std::printf("\n");
   ASSERT_GT(first_max, 0u);
   ASSERT_GT(last_max, 0u);
-  EXPECT_LE(last_max, first_max + kRssGrowthBound);
+  if (kAddressSanitizer) {
+    // ASan's quarantine holds freed memory back (RSS swung by +-30 MiB here, measured), so RSS
+    // says nothing about leaks there; LeakSanitizer does, at the agent's exit: a leak makes the
+    // exit code non-zero, which the SIGTERM check above asserts is 0.
+    std::printf("RSS bound not applied under AddressSanitizer (LeakSanitizer checks at exit)\n");
+  } else {
+    EXPECT_LE(last_max, first_max + kRssGrowthBound);
+  }
 
   // --- Liveness: the agent's health kept coming, the link never lost it. ---
   const auto health = gs_->health();
