@@ -51,15 +51,15 @@ constexpr auto kOutcomeWait = 15s;
 // One install / select / release / rollback cycle at most this often.
 constexpr auto kCyclePeriod = 2500ms;
 constexpr std::uint64_t kHistory = 32;  // versions a controller slot keeps (ControllerSlot)
-// What the agent's peak RSS may grow by from the first minute to the last. Measured: +0.03 MiB
-// (82.4 -> 82.5 MiB; flat over the last 100 s). Without the full controller histories it was
-// +1.6 MiB, their ~50 KB a version filling up; a thumbnail (10 KB) kept per frame would be
-// +6 MiB a minute. 4 MiB leaves room for a starved agent's queues on a loaded machine.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kAddressSanitizer = true;  // this test and the agent were built with ASan
 #else
 constexpr bool kAddressSanitizer = false;
 #endif
+// What the agent's peak RSS may grow by from the first minute to the last. Measured: +0.03 MiB
+// (82.4 -> 82.5 MiB; flat over the last 100 s). Without the full controller histories it was
+// +1.6 MiB, their ~50 KB a version filling up; a thumbnail (10 KB) kept per frame would be
+// +6 MiB a minute. 4 MiB leaves room for a starved agent's queues on a loaded machine.
 constexpr std::uint64_t kRssGrowthBound = 4ull << 20;
 
 std::string read_text(const std::filesystem::path& p) {
