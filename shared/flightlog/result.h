@@ -2,10 +2,9 @@
 /// Failures as values: every reader entry point returns one of these instead of throwing.
 #pragma once
 
-#include <cassert>
 #include <string>
-#include <utility>
-#include <variant>
+
+#include "protocol/result.h"
 
 namespace vireo::flightlog {
 
@@ -14,34 +13,8 @@ struct Error {
   std::string message;
 };
 
+/// The project's Result (protocol/result.h) with the flight log's Error.
 template <class T>
-class Result {
- public:
-  Result(T value) : v_(std::move(value)) {}      // NOLINT: implicit by design
-  Result(Error error) : v_(std::move(error)) {}  // NOLINT
-  bool ok() const { return v_.index() == 0; }
-  explicit operator bool() const { return ok(); }
-  /// Precondition: ok().
-  T& value() {
-    assert(ok());
-    return std::get<0>(v_);
-  }
-  const T& value() const {
-    assert(ok());
-    return std::get<0>(v_);
-  }
-  T& operator*() { return value(); }
-  const T& operator*() const { return value(); }
-  T* operator->() { return &value(); }
-  const T* operator->() const { return &value(); }
-  /// Precondition: !ok().
-  const Error& error() const {
-    assert(!ok());
-    return std::get<1>(v_);
-  }
-
- private:
-  std::variant<T, Error> v_;
-};
+using Result = protocol::Result<T, Error>;
 
 }  // namespace vireo::flightlog
