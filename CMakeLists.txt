@@ -16,6 +16,9 @@ option(VIREO_TSAN "Build with ThreadSanitizer" OFF)
 option(VIREO_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(VIREO_BUILD_GROUNDSTATION "Build the Qt ground station" ON)
 option(VIREO_BUILD_TESTS "Build tests and benchmarks" ON)
+# Off: an agent without the simulator and the renderer (and without the tests that need them),
+# which flies a dataset or a camera; CI builds it (preset nosim).
+option(VIREO_WITH_SIM "Build the simulator into the agent" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -24,6 +27,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VireoTargets)
+include(VireoLayers)
 
 find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED)
@@ -39,3 +43,4 @@ if(VIREO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+vireo_check_layers()

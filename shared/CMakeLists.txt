@@ -1,4 +1,6 @@
+add_subdirectory(base)
 add_subdirectory(geometry)
+add_subdirectory(text)
 add_subdirectory(protocol)
 add_subdirectory(transport)
 add_subdirectory(link)

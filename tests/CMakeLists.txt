@@ -15,6 +15,12 @@ function(vireo_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ${properties})
 endfunction()
 
+# Without the simulator almost every test lacks its data: only the checks of that agent are built.
+if(NOT VIREO_WITH_SIM)
+  add_subdirectory(nosim)
+  return()
+endif()
+
 add_subdirectory(geometry)
 add_subdirectory(protocol)
 add_subdirectory(transport)

@@ -18,7 +18,7 @@ bool parse_int(std::string_view s, int& out) {
 
 }  // namespace
 
-protocol::Result<Board, std::string> parse_board(const std::string& spec, double square_m) {
+base::Result<Board, std::string> parse_board(const std::string& spec, double square_m) {
   const std::string bad = "--board '" + spec + "': expected COLSxROWS (inner corners), e.g. 9x6";
   const std::size_t x = spec.find_first_of("xX");
   Board b;
@@ -44,7 +44,7 @@ std::vector<cv::Point3d> object_points(const Board& board) {
   return p;
 }
 
-protocol::Result<cv::Mat, std::string> grey_of(const cv::Mat& image) {
+base::Result<cv::Mat, std::string> grey_of(const cv::Mat& image) {
   if (image.channels() == 1) return image;
   if (image.channels() != 3) return std::string("expected a grey or BGR image");
   cv::Mat grey;
@@ -52,9 +52,9 @@ protocol::Result<cv::Mat, std::string> grey_of(const cv::Mat& image) {
   return grey;
 }
 
-protocol::Result<std::vector<cv::Point2d>, std::string> find_board(const cv::Mat& image,
-                                                                   const Board& board,
-                                                                   Refinement refinement) {
+base::Result<std::vector<cv::Point2d>, std::string> find_board(const cv::Mat& image,
+                                                               const Board& board,
+                                                               Refinement refinement) {
   const std::string size = std::to_string(board.cols) + "x" + std::to_string(board.rows);
   if (image.empty()) return std::string("empty image");
   auto grey_or = grey_of(image);

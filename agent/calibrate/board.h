@@ -16,7 +16,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::calibrate {
 
@@ -30,11 +30,11 @@ struct Board {
 
 /// "COLSxROWS" (e.g. "9x6", inner corners, each >= 2) and the square side (> 0 m); the error
 /// says what was wrong: "--board '9-6': expected COLSxROWS (inner corners), e.g. 9x6".
-protocol::Result<Board, std::string> parse_board(const std::string& spec, double square_m);
+base::Result<Board, std::string> parse_board(const std::string& spec, double square_m);
 
 /// A calibration image as grey: CV_8UC1 as it is (shared), CV_8UC3 (BGR) converted; anything
 /// else: "expected a grey or BGR image".
-protocol::Result<cv::Mat, std::string> grey_of(const cv::Mat& image);
+base::Result<cv::Mat, std::string> grey_of(const cv::Mat& image);
 
 /// The corners in the board frame, metres, in findChessboardCorners' order.
 std::vector<cv::Point3d> object_points(const Board& board);
@@ -52,7 +52,7 @@ enum class Refinement {
 /// An image's board corners (pixels, (0, 0) = centre of the top-left pixel) at sub-pixel
 /// precision, or the reason they are not there ("board 9x6 not found").
 /// `image`: CV_8UC1 or CV_8UC3 (BGR).
-protocol::Result<std::vector<cv::Point2d>, std::string> find_board(
+base::Result<std::vector<cv::Point2d>, std::string> find_board(
     const cv::Mat& image, const Board& board, Refinement refinement = Refinement::subpix);
 
 /// The detector's `corners` of `board` refined by cv::cornerSubPix in a window of a third of the

@@ -34,7 +34,7 @@ int fail(const std::string& why, int code = 2) {
 }
 
 // The image, or the reason it cannot be used (one line, naming the file).
-protocol::Result<cv::Mat, std::string> load(const std::string& file) {
+base::Result<cv::Mat, std::string> load(const std::string& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return file + ": no such file";
   std::ifstream in(file, std::ios::binary);
@@ -67,7 +67,7 @@ struct Common {
 };
 
 // The corner sets to calibrate with, as --refine asks: both for auto (the lower RMS is kept).
-protocol::Result<std::vector<calibrate::Refinement>, std::string> refinements(
+base::Result<std::vector<calibrate::Refinement>, std::string> refinements(
     const std::string& refine) {
   using R = calibrate::Refinement;
   if (refine == "auto") return std::vector<R>{R::detector, R::subpix};
@@ -105,8 +105,8 @@ struct Detected {
   }
 };
 
-protocol::Result<Detected, std::string> detect(const std::vector<std::string>& files,
-                                               const calibrate::Board& board, bool report) {
+base::Result<Detected, std::string> detect(const std::vector<std::string>& files,
+                                           const calibrate::Board& board, bool report) {
   Detected d;
   for (const std::string& f : files) {
     auto img = load(f);

@@ -103,8 +103,8 @@ std::optional<Circle> robust_circle(const std::vector<Point>& all) {
 
 }  // namespace
 
-protocol::Result<MirrorCircles, std::string> find_mirror_circles(const cv::Mat& image,
-                                                                 const MaskOptions& o) {
+base::Result<MirrorCircles, std::string> find_mirror_circles(const cv::Mat& image,
+                                                             const MaskOptions& o) {
   if (image.empty() || image.cols < 16 || image.rows < 16) {
     return std::string("omni-mask: image empty or smaller than 16x16");
   }
@@ -203,7 +203,7 @@ protocol::Result<MirrorCircles, std::string> find_mirror_circles(const cv::Mat& 
   return out;
 }
 
-protocol::Result<Polygon, std::string> parse_polygon(const std::string& text) {
+base::Result<Polygon, std::string> parse_polygon(const std::string& text) {
   const std::string bad =
       "--add-polygon '" + text + "': expected x1,y1,x2,y2,x3,y3[,...] (pixels, at least 3 points)";
   std::vector<double> v;

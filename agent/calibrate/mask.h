@@ -21,7 +21,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::calibrate {
 
@@ -47,13 +47,13 @@ struct MaskOptions {
 
 /// The two circles of an omni image (CV_8UC1 or CV_8UC3 BGR), or the reason they were not found
 /// ("omni-mask: rim found on 12 of 720 rays, need 90").
-protocol::Result<MirrorCircles, std::string> find_mirror_circles(const cv::Mat& image,
-                                                                 const MaskOptions& options = {});
+base::Result<MirrorCircles, std::string> find_mirror_circles(const cv::Mat& image,
+                                                             const MaskOptions& options = {});
 
 using Polygon = std::vector<cv::Point2d>;
 
 /// "x1,y1,x2,y2,x3,y3[,...]" (pixels, at least three points).
-protocol::Result<Polygon, std::string> parse_polygon(const std::string& text);
+base::Result<Polygon, std::string> parse_polygon(const std::string& text);
 
 /// CV_8UC1 of `size`: 255 where a pixel centre is within the rim, outside the centre disc (both
 /// shrunk by `margin_px`), and in none of the polygons; 0 elsewhere.

@@ -14,10 +14,9 @@ std::string join_names(const std::vector<std::string>& names) {
   return s;
 }
 
-protocol::Result<OmniCalibration, std::string> calibrate_omni(const std::vector<View>& views,
-                                                              const Board& board,
-                                                              cv::Size image_size,
-                                                              const OmniOptions& options) {
+base::Result<OmniCalibration, std::string> calibrate_omni(const std::vector<View>& views,
+                                                          const Board& board, cv::Size image_size,
+                                                          const OmniOptions& options) {
   std::vector<std::string> names;
   for (const View& v : views) names.push_back(v.name);
   if (static_cast<int>(views.size()) < kMinOmniViews) {

@@ -16,9 +16,9 @@
 
 #include <opencv2/core/types.hpp>
 
+#include "base/result.h"
 #include "calibrate/board.h"
 #include "camera/omni.h"
-#include "protocol/result.h"
 
 namespace vireo::calibrate {
 
@@ -39,10 +39,9 @@ struct OmniCalibration {
 
 /// Calibrates from the views (each with its board found). Errors: too few views, or the
 /// optimisation failing ("omni: 3 views with the board (a.png, b.png, c.png), need at least 4").
-protocol::Result<OmniCalibration, std::string> calibrate_omni(const std::vector<View>& views,
-                                                              const Board& board,
-                                                              cv::Size image_size,
-                                                              const OmniOptions& options = {});
+base::Result<OmniCalibration, std::string> calibrate_omni(const std::vector<View>& views,
+                                                          const Board& board, cv::Size image_size,
+                                                          const OmniOptions& options = {});
 
 /// "a.png, b.png, c.png" (for messages).
 std::string join_names(const std::vector<std::string>& names);

@@ -12,8 +12,8 @@ namespace {
 
 // What every calibrated camera's sensor.yaml shares: size, rate, pose and comment.
 template <class Camera>
-io::CameraInfo camera_info(const Camera& c, const SensorExtras& extras) {
-  io::CameraInfo info;
+sensor::CameraInfo camera_info(const Camera& c, const SensorExtras& extras) {
+  sensor::CameraInfo info;
   info.width = c.width;
   info.height = c.height;
   info.rate_hz = extras.rate_hz;
@@ -25,23 +25,23 @@ io::CameraInfo camera_info(const Camera& c, const SensorExtras& extras) {
 
 }  // namespace
 
-io::CameraInfo omni_camera_info(const camera::OmniCamera& c, const SensorExtras& extras) {
-  io::CameraInfo info = camera_info(c, extras);
+sensor::CameraInfo omni_camera_info(const camera::OmniCamera& c, const SensorExtras& extras) {
+  sensor::CameraInfo info = camera_info(c, extras);
   info.name = "cam_omni";
-  info.model = io::CameraInfo::Model::omni;
+  info.model = sensor::CameraInfo::Model::omni;
   info.intrinsics = {c.xi, c.fu, c.fv, c.cu, c.cv};
   return info;
 }
 
-io::CameraInfo pinhole_camera_info(const camera::PinholeCamera& c, const SensorExtras& extras) {
-  io::CameraInfo info = camera_info(c, extras);
+sensor::CameraInfo pinhole_camera_info(const camera::PinholeCamera& c, const SensorExtras& extras) {
+  sensor::CameraInfo info = camera_info(c, extras);
   info.name = "cam";
-  info.model = io::CameraInfo::Model::pinhole;
+  info.model = sensor::CameraInfo::Model::pinhole;
   info.intrinsics = {c.fu, c.fv, c.cu, c.cv};
   return info;
 }
 
-std::string sensor_yaml_text(const io::CameraInfo& camera) {
+std::string sensor_yaml_text(const sensor::CameraInfo& camera) {
   const std::string text = io::sensor_yaml(camera);
   if (camera.rate_hz > 0) return text;
   std::istringstream in(text);
@@ -53,8 +53,8 @@ std::string sensor_yaml_text(const io::CameraInfo& camera) {
   return out;
 }
 
-protocol::Result<geometry::Pose, std::string> parse_pose(const std::string& text,
-                                                         const std::string& option) {
+base::Result<geometry::Pose, std::string> parse_pose(const std::string& text,
+                                                     const std::string& option) {
   std::vector<double> v;
   std::size_t a = 0;
   for (;;) {

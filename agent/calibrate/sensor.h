@@ -5,11 +5,11 @@
 
 #include <string>
 
+#include "base/result.h"
 #include "camera/omni.h"
 #include "camera/pinhole.h"
 #include "geometry/frames.h"
-#include "io/frame_source.h"
-#include "protocol/result.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::calibrate {
 
@@ -20,16 +20,17 @@ struct SensorExtras {
   std::string comment;
 };
 
-io::CameraInfo omni_camera_info(const camera::OmniCamera& camera, const SensorExtras& extras);
-io::CameraInfo pinhole_camera_info(const camera::PinholeCamera& camera, const SensorExtras& extras);
+sensor::CameraInfo omni_camera_info(const camera::OmniCamera& camera, const SensorExtras& extras);
+sensor::CameraInfo pinhole_camera_info(const camera::PinholeCamera& camera,
+                                       const SensorExtras& extras);
 
 /// The sensor.yaml text. Without a rate the `rate_hz` line is left out rather than invented:
 /// Vireo's dataset reader then asks for it ("rate_hz: missing"), so add it by hand.
-std::string sensor_yaml_text(const io::CameraInfo& camera);
+std::string sensor_yaml_text(const sensor::CameraInfo& camera);
 
 /// A pose from 16 comma-separated numbers (4x4 row-major, as T_BS in sensor.yaml) or 3 (a
 /// translation in metres, no rotation). The error names the option.
-protocol::Result<geometry::Pose, std::string> parse_pose(const std::string& text,
-                                                         const std::string& option);
+base::Result<geometry::Pose, std::string> parse_pose(const std::string& text,
+                                                     const std::string& option);
 
 }  // namespace vireo::calibrate

@@ -51,9 +51,10 @@ std::vector<cv::Point2d> match_order(const std::vector<cv::Point2d>& left,
 
 }  // namespace
 
-protocol::Result<StereoCalibration, std::string> calibrate_stereo(
-    const std::vector<StereoView>& views, const Board& board, cv::Size image_size,
-    const StereoOptions& options) {
+base::Result<StereoCalibration, std::string> calibrate_stereo(const std::vector<StereoView>& views,
+                                                              const Board& board,
+                                                              cv::Size image_size,
+                                                              const StereoOptions& options) {
   if (static_cast<int>(views.size()) < kMinStereoPairs) {
     return "stereo: " + std::to_string(views.size()) +
            " pairs with the board in both images, need at least " + std::to_string(kMinStereoPairs);

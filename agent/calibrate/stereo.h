@@ -13,10 +13,10 @@
 
 #include <opencv2/core/types.hpp>
 
+#include "base/result.h"
 #include "calibrate/board.h"
 #include "camera/pinhole.h"
 #include "geometry/frames.h"
-#include "protocol/result.h"
 
 namespace vireo::calibrate {
 
@@ -42,8 +42,9 @@ struct StereoOptions {
 };
 
 /// Errors: too few pairs, corner counts that do not match the board, OpenCV failing.
-protocol::Result<StereoCalibration, std::string> calibrate_stereo(
-    const std::vector<StereoView>& views, const Board& board, cv::Size image_size,
-    const StereoOptions& options = {});
+base::Result<StereoCalibration, std::string> calibrate_stereo(const std::vector<StereoView>& views,
+                                                              const Board& board,
+                                                              cv::Size image_size,
+                                                              const StereoOptions& options = {});
 
 }  // namespace vireo::calibrate

@@ -59,4 +59,14 @@ Eigen::Vector3d PinholeCamera::ray(const Eigen::Vector2d& px) const {
   return Eigen::Vector3d(m.x(), m.y(), 1.0).normalized();
 }
 
+PinholeCamera pinhole_from_fov(int width, int height, double hfov_rad) {
+  PinholeCamera c;
+  c.width = width;
+  c.height = height;
+  c.fu = c.fv = (width / 2.0) / std::tan(hfov_rad / 2);
+  c.cu = (width - 1) / 2.0;
+  c.cv = (height - 1) / 2.0;
+  return c;
+}
+
 }  // namespace vireo::camera

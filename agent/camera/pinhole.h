@@ -48,4 +48,8 @@ Eigen::Vector2d distort(const Eigen::Vector2d& m, double k1, double k2, double p
 std::optional<Eigen::Vector2d> undistort(const Eigen::Vector2d& m_d, double k1, double k2,
                                          double p1, double p2);
 
+/// A camera with square pixels, the principal point at the image centre and a horizontal field
+/// of view: the simulator's cameras, and the guess for an uncalibrated video.
+PinholeCamera pinhole_from_fov(int width, int height, double hfov_rad);
+
 }  // namespace vireo::camera

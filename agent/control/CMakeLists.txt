@@ -2,5 +2,5 @@
 find_package(OpenSSL REQUIRED)
 vireo_library(control
   SOURCES controller_set.cpp servoing.cpp
-  DEPS vireo::fuzzy vireo::protocol vireo::geometry
+  DEPS vireo::fuzzy vireo::base vireo::geometry
   PRIVATE_DEPS vireo::fuzzy_io OpenSSL::Crypto)

@@ -38,7 +38,7 @@ std::string hex(const Sha256& digest, std::size_t n) {
   return out;
 }
 
-protocol::Result<std::unique_ptr<ControllerSet>, std::string> ControllerSet::create(
+base::Result<std::unique_ptr<ControllerSet>, std::string> ControllerSet::create(
     const std::map<std::string, std::string>& json_by_slot,
     const std::map<std::string, std::string>& origin_by_slot) {
   std::unique_ptr<ControllerSet> set(new ControllerSet);
@@ -90,8 +90,8 @@ fuzzy::ControllerSlot::Snapshot ControllerSet::snapshot(std::string_view slot) c
   return e->slot->current();
 }
 
-protocol::Result<std::uint64_t, std::string> ControllerSet::install(std::string_view slot,
-                                                                    std::string_view json) {
+base::Result<std::uint64_t, std::string> ControllerSet::install(std::string_view slot,
+                                                                std::string_view json) {
   Entry* e = find(slot);
   if (!e) return "unknown slot '" + std::string(slot) + "' (pan, tilt or heading)";
   auto definition = fuzzy_io::from_json(json);
@@ -105,8 +105,8 @@ protocol::Result<std::uint64_t, std::string> ControllerSet::install(std::string_
   return *version;
 }
 
-protocol::Result<std::uint64_t, std::string> ControllerSet::rollback(std::string_view slot,
-                                                                     std::uint64_t version) {
+base::Result<std::uint64_t, std::string> ControllerSet::rollback(std::string_view slot,
+                                                                 std::uint64_t version) {
   Entry* e = find(slot);
   if (!e) return "unknown slot '" + std::string(slot) + "' (pan, tilt or heading)";
   std::lock_guard serial(install_);

@@ -18,8 +18,8 @@
 #include <string_view>
 #include <vector>
 
+#include "base/result.h"
 #include "fuzzy/controller_slot.h"
-#include "protocol/result.h"
 
 namespace vireo::control {
 
@@ -40,7 +40,7 @@ class ControllerSet {
   /// One controller file's text per slot name (all of kSlotNames). Fails with every problem,
   /// each prefixed with its slot ("pan: inputs[0].range: ..."). `origin` names the files in
   /// the messages ("resources/controllers/pan.json").
-  static protocol::Result<std::unique_ptr<ControllerSet>, std::string> create(
+  static base::Result<std::unique_ptr<ControllerSet>, std::string> create(
       const std::map<std::string, std::string>& json_by_slot,
       const std::map<std::string, std::string>& origin_by_slot = {});
 
@@ -50,11 +50,9 @@ class ControllerSet {
   /// Parses, validates and installs `json` into `slot`; its version must be above every version
   /// that slot ran. Returns the version now running, or why nothing changed: every problem,
   /// "; "-separated ("tilt: version 2 is not above 3, the highest installed").
-  protocol::Result<std::uint64_t, std::string> install(std::string_view slot,
-                                                       std::string_view json);
+  base::Result<std::uint64_t, std::string> install(std::string_view slot, std::string_view json);
   /// Runs an earlier version of `slot` again.
-  protocol::Result<std::uint64_t, std::string> rollback(std::string_view slot,
-                                                        std::uint64_t version);
+  base::Result<std::uint64_t, std::string> rollback(std::string_view slot, std::uint64_t version);
 
   std::vector<SlotStatus> status() const;
 

@@ -4,7 +4,7 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 vireo_library(io
   SOURCES dataset.cpp jpeg.cpp png.cpp sequence_import.cpp sources.cpp
-  DEPS vireo::sim vireo::camera vireo::geometry vireo::protocol yaml-cpp opencv_core
+  DEPS vireo::sensor vireo::camera vireo::geometry vireo::base vireo::text opencv_core
   PRIVATE_DEPS PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
 
 # cv::VideoCapture lives in a plugin loaded on demand (see video_plugin.h): linking OpenCV's videoio

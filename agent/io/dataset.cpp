@@ -12,11 +12,20 @@
 
 #include "io/jpeg.h"
 #include "io/png.h"
-#include "sim/yaml_fields.h"
+#include "text/yaml_fields.h"
 
 namespace vireo::io {
 
-using protocol::Result;
+using base::Result;
+using sensor::CameraInfo;
+using sensor::Event;
+using sensor::Frame;
+using sensor::GpsSample;
+using sensor::OnboardSample;
+using sensor::PanTiltMount;
+using sensor::PanTiltSample;
+using sensor::StateSample;
+using sensor::TruthSample;
 
 const char* const kCameraCsvHeader = "#timestamp [ns],filename";
 const char* const kStateCsvHeader =
@@ -62,7 +71,7 @@ struct Failure {
 
 std::string message(const fs::path& file, int line, const std::string& field,
                     const std::string& reason) {
-  return sim::yaml::field_message(file.string(), line, field, reason);
+  return text::yaml::field_message(file.string(), line, field, reason);
 }
 
 std::optional<std::string> read_text(const fs::path& p) {
@@ -322,9 +331,9 @@ void emit_pose(YAML::Emitter& out, const char* key, const geometry::Pose& T) {
   out << YAML::EndMap;
 }
 
-geometry::Pose parse_pose(sim::yaml::Map& parent, const std::string& key) {
+geometry::Pose parse_pose(text::yaml::Map& parent, const std::string& key) {
   if (!parent.has(key)) parent.fail(key, "missing");
-  sim::yaml::Map m = parent.map(key);
+  text::yaml::Map m = parent.map(key);
   if (m.has("cols") && m.integer("cols") != 4) m.fail("cols", "expected 4");
   if (m.has("rows") && m.integer("rows") != 4) m.fail("rows", "expected 4");
   const std::vector<double> d = m.numbers("data", 16);
@@ -352,55 +361,6 @@ std::string format_double(double v) {
   std::array<char, 32> buf;
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
   return std::string(buf.data(), r.ptr);
-}
-
-geometry::Pose PanTiltMount::body_T_camera(double pan_rad, double tilt_rad) const {
-  geometry::Pose T = body_T_platform;
-  T.rotate(Eigen::AngleAxisd(pan_rad, geometry::Vec3::UnitZ()));
-  T.rotate(Eigen::AngleAxisd(-tilt_rad, geometry::Vec3::UnitY()));
-  return T * platform_T_camera;
-}
-
-camera::PinholeCamera CameraInfo::pinhole() const {
-  camera::PinholeCamera c;
-  c.width = width;
-  c.height = height;
-  c.fu = intrinsics.at(0);
-  c.fv = intrinsics.at(1);
-  c.cu = intrinsics.at(2);
-  c.cv = intrinsics.at(3);
-  c.k1 = distortion_coefficients.at(0);
-  c.k2 = distortion_coefficients.at(1);
-  c.p1 = distortion_coefficients.at(2);
-  c.p2 = distortion_coefficients.at(3);
-  return c;
-}
-
-camera::OmniCamera CameraInfo::omni() const {
-  camera::OmniCamera c;
-  c.width = width;
-  c.height = height;
-  c.xi = intrinsics.at(0);
-  c.fu = intrinsics.at(1);
-  c.fv = intrinsics.at(2);
-  c.cu = intrinsics.at(3);
-  c.cv = intrinsics.at(4);
-  c.k1 = distortion_coefficients.at(0);
-  c.k2 = distortion_coefficients.at(1);
-  c.p1 = distortion_coefficients.at(2);
-  c.p2 = distortion_coefficients.at(3);
-  return c;
-}
-
-std::int64_t stamp_ns(const Event& e) {
-  return std::visit([](const auto& v) -> std::int64_t { return v.stamp_ns; }, e);
-}
-
-int camera_index(const std::vector<CameraInfo>& cameras, const std::string& name) {
-  for (std::size_t i = 0; i < cameras.size(); ++i) {
-    if (cameras[i].name == name) return static_cast<int>(i);
-  }
-  return -1;
 }
 
 std::string sensor_yaml(const CameraInfo& cam) {
@@ -453,9 +413,9 @@ std::string sensor_yaml(const CameraInfo& cam) {
 
 Result<ParsedSensor, std::string> parse_sensor_yaml(const std::string& text,
                                                     const std::string& source) {
-  using sim::yaml::Map;
+  using text::yaml::Map;
   try {
-    Map m(sim::yaml::load_document(text, source), source, "");
+    Map m(text::yaml::load_document(text, source), source, "");
     ParsedSensor out;
     CameraInfo& c = out.camera;
     if (m.has("sensor_type") && m.text("sensor_type") != "camera") {
@@ -529,7 +489,7 @@ Result<ParsedSensor, std::string> parse_sensor_yaml(const std::string& text,
       c.pantilt = mount;
     }
     return out;
-  } catch (const sim::yaml::FieldError& e) {
+  } catch (const text::yaml::FieldError& e) {
     return std::string(e.what());
   }
 }

@@ -27,24 +27,24 @@
 #include <thread>
 #include <vector>
 
-#include "io/frame_source.h"
+#include "base/result.h"
 #include "io/png.h"
-#include "protocol/result.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::io {
 
 namespace fs = std::filesystem;
 
 /// A sensor.yaml's text for a camera (yaml-cpp emitter).
-std::string sensor_yaml(const CameraInfo& camera);
+std::string sensor_yaml(const sensor::CameraInfo& camera);
 /// Parses a sensor.yaml; `source` names it in errors; the mask (if any) is not loaded here
 /// (its file name is returned in `mask_file`).
 struct ParsedSensor {
-  CameraInfo camera;
+  sensor::CameraInfo camera;
   std::string mask_file;
 };
-protocol::Result<ParsedSensor, std::string> parse_sensor_yaml(const std::string& text,
-                                                              const std::string& source);
+base::Result<ParsedSensor, std::string> parse_sensor_yaml(const std::string& text,
+                                                          const std::string& source);
 
 /// The column headers written (EuRoC's own for the state files).
 extern const char* const kCameraCsvHeader;
@@ -69,12 +69,13 @@ class DatasetWriter {
  public:
   /// Creates DIR/mav0 and the camera folders with their sensor.yaml (and mask.png), and the state
   /// files. DIR may exist but must not already hold a mav0 folder.
-  static protocol::Result<std::unique_ptr<DatasetWriter>, std::string> create(
-      const fs::path& dir, const std::vector<CameraInfo>& cameras, WriterOptions options = {});
+  static base::Result<std::unique_ptr<DatasetWriter>, std::string> create(
+      const fs::path& dir, const std::vector<sensor::CameraInfo>& cameras,
+      WriterOptions options = {});
   ~DatasetWriter();
 
   /// Appends one event; an error (disk full, unknown camera) comes back as text.
-  std::optional<std::string> write(const Event& e);
+  std::optional<std::string> write(const sensor::Event& e);
   /// Flushes and closes every file; further writes fail.
   std::optional<std::string> close();
 
@@ -90,7 +91,7 @@ class DatasetWriter {
 
   fs::path dir_;
   WriterOptions options_;
-  std::vector<CameraInfo> cameras_;
+  std::vector<sensor::CameraInfo> cameras_;
   std::map<std::string, std::ofstream> csv_;
   std::uint64_t frames_ = 0;
   bool closed_ = false;
@@ -118,22 +119,22 @@ struct FrameRecord {
 /// read as they are replayed.
 class DatasetReader {
  public:
-  static protocol::Result<DatasetReader, std::string> open(const fs::path& dir);
+  static base::Result<DatasetReader, std::string> open(const fs::path& dir);
 
   const fs::path& dir() const { return dir_; }
   /// Cameras in a fixed order: cam_omni, cam_left, cam_right, cam_track, then others by name.
-  const std::vector<CameraInfo>& cameras() const { return cameras_; }
+  const std::vector<sensor::CameraInfo>& cameras() const { return cameras_; }
   const std::vector<FrameRecord>& frames(int camera_index) const { return frames_[camera_index]; }
-  const std::vector<TruthSample>& truth() const { return truth_; }
-  const std::vector<OnboardSample>& onboard() const { return onboard_; }
-  const std::vector<PanTiltSample>& pantilt() const { return pantilt_; }
-  const std::vector<GpsSample>& gps() const { return gps_; }
+  const std::vector<sensor::TruthSample>& truth() const { return truth_; }
+  const std::vector<sensor::OnboardSample>& onboard() const { return onboard_; }
+  const std::vector<sensor::PanTiltSample>& pantilt() const { return pantilt_; }
+  const std::vector<sensor::GpsSample>& gps() const { return gps_; }
   fs::path image_path(int camera_index, const FrameRecord& r) const;
 
   /// Every event merged in timestamp order (ties as the simulator orders them: truth, onboard,
   /// gps, pan-tilt, then cameras in the order above); frames with their image loaded.
   /// nullopt at the end or when an image cannot be read (then `error()` says which).
-  std::optional<Event> next();
+  std::optional<sensor::Event> next();
   const std::string& error() const { return error_; }
   /// First and last stamp over all streams (0, 0 when empty).
   std::pair<std::int64_t, std::int64_t> span_ns() const { return span_; }
@@ -143,12 +144,12 @@ class DatasetReader {
 
  private:
   fs::path dir_;
-  std::vector<CameraInfo> cameras_;
+  std::vector<sensor::CameraInfo> cameras_;
   std::vector<std::vector<FrameRecord>> frames_;
-  std::vector<TruthSample> truth_;
-  std::vector<OnboardSample> onboard_;
-  std::vector<PanTiltSample> pantilt_;
-  std::vector<GpsSample> gps_;
+  std::vector<sensor::TruthSample> truth_;
+  std::vector<sensor::OnboardSample> onboard_;
+  std::vector<sensor::PanTiltSample> pantilt_;
+  std::vector<sensor::GpsSample> gps_;
   std::vector<std::size_t> cursor_;  ///< truth, onboard, gps, pantilt, cameras...
   std::pair<std::int64_t, std::int64_t> span_{0, 0};
   std::string error_;

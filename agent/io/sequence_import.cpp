@@ -12,6 +12,8 @@
 #include "io/png.h"
 
 namespace vireo::io {
+
+using sensor::CameraInfo;
 namespace {
 
 std::string lower_extension(const fs::path& p) {
@@ -22,7 +24,7 @@ std::string lower_extension(const fs::path& p) {
 
 }  // namespace
 
-protocol::Result<int, std::string> import_sequence(const SequenceImport& in) {
+base::Result<int, std::string> import_sequence(const SequenceImport& in) {
   if (!(in.rate_hz > 0) || !std::isfinite(in.rate_hz)) {
     return "--rate: " + std::to_string(in.rate_hz) + " Hz is not a frame rate";
   }

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <string>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::io {
 
@@ -24,6 +24,6 @@ struct SequenceImport {
 };
 
 /// Writes the dataset; returns the number of frames, or what went wrong (names the file).
-protocol::Result<int, std::string> import_sequence(const SequenceImport& import);
+base::Result<int, std::string> import_sequence(const SequenceImport& import);
 
 }  // namespace vireo::io

@@ -11,52 +11,19 @@
 #include <optional>
 #include <string>
 
+#include "base/result.h"
 #include "io/dataset.h"
-#include "io/frame_source.h"
-#include "protocol/result.h"
-#include "sim/scenario.h"
-#include "sim/simulator.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::io {
 
-/// CameraInfo (sensor.yaml) of a simulated camera; `mask` is the omni renderer's.
-CameraInfo camera_info(const sim::CameraSpec& spec, const sim::PanTiltParams& pantilt,
-                       const cv::Mat& mask);
-
-/// The simulator behind the FrameSource interface; also the Actuators.
-class SimulatorSource : public FrameSource, public Actuators {
- public:
-  SimulatorSource(const sim::Scenario& scenario, const sim::SimulatorOptions& options);
-
-  const std::vector<CameraInfo>& cameras() const override { return cameras_; }
-  std::optional<Event> next() override;
-  Actuators* actuators() override { return this; }
-  std::optional<std::pair<std::int64_t, std::int64_t>> span_ns() const override;
-  std::string description() const override;
-
-  void command_pantilt(double pan_cmd, double tilt_cmd) override;
-  void command_heading(double yaw_rad) override;
-  void release_heading() override;
-
-  /// For tests and tools (same thread as next()).
-  sim::Simulator& simulator() { return sim_; }
-
- private:
-  sim::Simulator sim_;
-  sim::SimulatorOptions options_;
-  std::vector<CameraInfo> cameras_;
-  std::mutex mutex_;
-  std::optional<std::pair<double, double>> pantilt_cmd_;
-  std::optional<std::optional<double>> heading_cmd_;  ///< set: hold; set to nullopt: release
-};
-
-class DatasetSource : public FrameSource {
+class DatasetSource : public sensor::FrameSource {
  public:
   explicit DatasetSource(DatasetReader reader) : reader_(std::move(reader)) {}
-  static protocol::Result<std::unique_ptr<DatasetSource>, std::string> open(const fs::path& dir);
+  static base::Result<std::unique_ptr<DatasetSource>, std::string> open(const fs::path& dir);
 
-  const std::vector<CameraInfo>& cameras() const override { return reader_.cameras(); }
-  std::optional<Event> next() override { return reader_.next(); }
+  const std::vector<sensor::CameraInfo>& cameras() const override { return reader_.cameras(); }
+  std::optional<sensor::Event> next() override { return reader_.next(); }
   std::string error() const override { return reader_.error(); }
   std::optional<std::pair<std::int64_t, std::int64_t>> span_ns() const override {
     return reader_.span_ns();
@@ -71,17 +38,17 @@ class DatasetSource : public FrameSource {
 /// A V4L2 device or a video file through cv::VideoCapture, as one camera. Without a calibration
 /// file the camera is a pinhole with a 60 deg horizontal field of view guessed from the size.
 /// Stamps: a file's own position (CAP_PROP_POS_MSEC); a device's steady-clock time since open.
-class VideoSource : public FrameSource {
+class VideoSource : public sensor::FrameSource {
  public:
   /// `target`: "/dev/videoN" or a file path; `camera_name` names the stream (default cam_track);
   /// `calibration`: an optional sensor.yaml for it.
-  static protocol::Result<std::unique_ptr<VideoSource>, std::string> open(
+  static base::Result<std::unique_ptr<VideoSource>, std::string> open(
       const std::string& target, bool device, const std::string& camera_name = "cam_track",
       const std::optional<fs::path>& calibration = std::nullopt);
   ~VideoSource() override;
 
-  const std::vector<CameraInfo>& cameras() const override { return cameras_; }
-  std::optional<Event> next() override;
+  const std::vector<sensor::CameraInfo>& cameras() const override { return cameras_; }
+  std::optional<sensor::Event> next() override;
   std::string error() const override { return error_; }
   bool live() const override { return device_; }
   std::string description() const override;
@@ -92,7 +59,7 @@ class VideoSource : public FrameSource {
   std::unique_ptr<Capture> cap_;
   std::string target_;
   bool device_ = false;
-  std::vector<CameraInfo> cameras_;
+  std::vector<sensor::CameraInfo> cameras_;
   std::uint64_t sequence_ = 0;
   std::int64_t last_stamp_ = -1;
   std::chrono::steady_clock::time_point start_;
@@ -101,13 +68,13 @@ class VideoSource : public FrameSource {
 
 /// Hands out another source's events no faster than their stamps on the wall clock
 /// (`--speed realtime`); `speed` > 1 replays faster. Live sources pass through.
-class PacedSource : public FrameSource {
+class PacedSource : public sensor::FrameSource {
  public:
-  PacedSource(std::unique_ptr<FrameSource> inner, double speed = 1.0);
-  const std::vector<CameraInfo>& cameras() const override { return inner_->cameras(); }
-  std::optional<Event> next() override;
+  PacedSource(std::unique_ptr<sensor::FrameSource> inner, double speed = 1.0);
+  const std::vector<sensor::CameraInfo>& cameras() const override { return inner_->cameras(); }
+  std::optional<sensor::Event> next() override;
   std::string error() const override { return inner_->error(); }
-  Actuators* actuators() override { return inner_->actuators(); }
+  sensor::Actuators* actuators() override { return inner_->actuators(); }
   std::optional<std::pair<std::int64_t, std::int64_t>> span_ns() const override {
     return inner_->span_ns();
   }
@@ -115,17 +82,11 @@ class PacedSource : public FrameSource {
   std::string description() const override { return inner_->description(); }
 
  private:
-  std::unique_ptr<FrameSource> inner_;
+  std::unique_ptr<sensor::FrameSource> inner_;
   double speed_;
   std::optional<std::int64_t> first_stamp_;
   std::chrono::steady_clock::time_point start_;
 };
-
-/// Loads a scenario by name from `dir` (NAME.yaml) or from a path ending in .yaml.
-protocol::Result<sim::Scenario, std::string> load_scenario(const std::string& name_or_path,
-                                                           const fs::path& dir);
-/// The scenario names in `dir` (file names without .yaml), sorted.
-std::vector<std::string> scenario_names(const fs::path& dir);
 
 /// A source spec from the command line.
 struct SourceSpec {
@@ -133,6 +94,6 @@ struct SourceSpec {
   std::string target;  ///< DIR, device or file
 };
 /// "sim", "dataset:DIR", "v4l2:/dev/videoN", "video:FILE"; an error names what is accepted.
-protocol::Result<SourceSpec, std::string> parse_source_spec(const std::string& text);
+base::Result<SourceSpec, std::string> parse_source_spec(const std::string& text);
 
 }  // namespace vireo::io

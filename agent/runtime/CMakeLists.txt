@@ -5,6 +5,13 @@ vireo_library(runtime
   DEPS vireo::link vireo::io vireo::control vireo::tracking vireo::attitude vireo::stereo
        CLI11::CLI11
   PRIVATE_DEPS vireo::fuzzy_io opencv_imgproc)
+# The simulator is one source among the others, and optional (VIREO_WITH_SIM).
+if(VIREO_WITH_SIM)
+  target_sources(vireo_runtime PRIVATE simulator_source.cpp)
+  target_link_libraries(vireo_runtime PRIVATE vireo::sim)
+else()
+  target_sources(vireo_runtime PRIVATE simulator_source_none.cpp)
+endif()
 # Where --scenario NAME is looked up unless --scenarios-dir says otherwise.
 target_compile_definitions(vireo_runtime
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"

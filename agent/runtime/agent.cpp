@@ -15,6 +15,7 @@
 #include "protocol/codec.h"
 #include "runtime/controller_files.h"
 #include "runtime/guarded.h"
+#include "runtime/simulator_source.h"
 
 namespace vireo::runtime {
 
@@ -54,30 +55,19 @@ void Agent::log(const std::string& line) const {
   std::fprintf(stderr, "[%9.3f] %s\n", t, line.c_str());
 }
 
-protocol::Result<SourcePump::Factory, std::string> Agent::prepare_source() {
+base::Result<SourcePump::Factory, std::string> Agent::prepare_source() {
   auto spec = io::parse_source_spec(options_.source);
   if (!spec) return spec.error();
   switch (spec->kind) {
-    case io::SourceSpec::Kind::sim: {
-      auto scenario = io::load_scenario(options_.scenario, options_.scenarios_dir);
-      if (!scenario) return scenario.error();
-      sim::SimulatorOptions so;
-      so.seed = options_.seed.value_or(scenario->seed);
-      so.duration_s = options_.duration_s;
-      auto s = std::make_shared<sim::Scenario>(std::move(*scenario));
-      // Building the world takes a fraction of a second: on the source thread.
-      return SourcePump::Factory(
-          [s, so]() -> protocol::Result<std::unique_ptr<io::FrameSource>, std::string> {
-            return std::unique_ptr<io::FrameSource>(std::make_unique<io::SimulatorSource>(*s, so));
-          });
-    }
+    case io::SourceSpec::Kind::sim:
+      return simulator_source(options_);
     case io::SourceSpec::Kind::dataset: {
       auto d = io::DatasetSource::open(spec->target);
       if (!d) return d.error();
       auto holder = std::make_shared<std::unique_ptr<io::DatasetSource>>(std::move(*d));
       return SourcePump::Factory(
-          [holder]() -> protocol::Result<std::unique_ptr<io::FrameSource>, std::string> {
-            return std::unique_ptr<io::FrameSource>(std::move(*holder));
+          [holder]() -> base::Result<std::unique_ptr<sensor::FrameSource>, std::string> {
+            return std::unique_ptr<sensor::FrameSource>(std::move(*holder));
           });
     }
     case io::SourceSpec::Kind::v4l2:
@@ -86,8 +76,8 @@ protocol::Result<SourcePump::Factory, std::string> Agent::prepare_source() {
       if (!v) return v.error();
       auto holder = std::make_shared<std::unique_ptr<io::VideoSource>>(std::move(*v));
       return SourcePump::Factory(
-          [holder]() -> protocol::Result<std::unique_ptr<io::FrameSource>, std::string> {
-            return std::unique_ptr<io::FrameSource>(std::move(*holder));
+          [holder]() -> base::Result<std::unique_ptr<sensor::FrameSource>, std::string> {
+            return std::unique_ptr<sensor::FrameSource>(std::move(*holder));
           });
     }
   }
@@ -196,11 +186,11 @@ int Agent::run() {
           if (code != 0) exit_code_ = code;  // keeps close_loops' 1 after a clean end
           request_stop();
         });
-    pump_->on_open = [this](io::FrameSource& source) {
+    pump_->on_open = [this](sensor::FrameSource& source) {
       telemetry_.open(source);
       return open_loops(source);
     };
-    pump_->on_event = [this](const io::Event& e) { dispatch(e); };
+    pump_->on_event = [this](const sensor::Event& e) { dispatch(e); };
     pump_->on_close = [this] { close_loops(); };
     pump_->start();
     schedule_state();
@@ -409,11 +399,11 @@ std::shared_ptr<TrackingLoop> Agent::tracking_loop() const {
   return tracking_;
 }
 
-std::string Agent::open_loops(io::FrameSource& source) {
+std::string Agent::open_loops(sensor::FrameSource& source) {
   const auto& cameras = source.cameras();
   std::string names;
   for (const auto& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
-  if (options_.select && io::camera_index(cameras, options_.select->camera) < 0) {
+  if (options_.select && sensor::camera_index(cameras, options_.select->camera) < 0) {
     return "--select: camera '" + options_.select->camera + "' is not in the source (" + names +
            ")";
   }
@@ -421,14 +411,14 @@ std::string Agent::open_loops(io::FrameSource& source) {
   VisionLoopConfig vc;
   vc.lockstep = lockstep;
   vc.estimates_dir = options_.estimates_dir;
-  if (const int omni = io::camera_index(cameras, "cam_omni"); omni >= 0) {
+  if (const int omni = sensor::camera_index(cameras, "cam_omni"); omni >= 0) {
     auto loop = AttitudeLoop::create(cameras[static_cast<std::size_t>(omni)], vc,
                                      [this](const AttitudeEstimate& m) { publish(m); });
     if (!loop) return loop.error();
     attitude_ = std::move(*loop);
   }
-  const int left = io::camera_index(cameras, "cam_left");
-  const int right = io::camera_index(cameras, "cam_right");
+  const int left = sensor::camera_index(cameras, "cam_left");
+  const int right = sensor::camera_index(cameras, "cam_right");
   if (left >= 0 && right >= 0) {
     auto loop = StereoLoop::create(cameras[static_cast<std::size_t>(left)],
                                    cameras[static_cast<std::size_t>(right)], vc,
@@ -440,7 +430,7 @@ std::string Agent::open_loops(io::FrameSource& source) {
         " in the source; the stereo loop is off");
   }
   const std::string track_camera = options_.select ? options_.select->camera : "cam_track";
-  const int k = io::camera_index(cameras, track_camera);
+  const int k = sensor::camera_index(cameras, track_camera);
   if (k >= 0) {
     TrackingLoopConfig tc;
     tc.lockstep = lockstep;
@@ -481,9 +471,9 @@ void Agent::close_loops() {
   // an operator command holding a reference finishes first.
 }
 
-void Agent::dispatch(const io::Event& e) {
+void Agent::dispatch(const sensor::Event& e) {
   telemetry_.observe(e);
-  if (const auto* f = std::get_if<io::Frame>(&e)) {
+  if (const auto* f = std::get_if<sensor::Frame>(&e)) {
     if (attitude_ && f->camera == attitude_->camera()) attitude_->on_frame(*f);
     if (stereo_) stereo_->on_frame(*f);
   }
@@ -501,11 +491,11 @@ void Agent::dispatch(const io::Event& e) {
   }
   auto t = tracking_loop();
   if (!t) return;
-  if (const auto* f = std::get_if<io::Frame>(&e)) {
+  if (const auto* f = std::get_if<sensor::Frame>(&e)) {
     if (f->camera == t->camera()) t->on_frame(*f);
-  } else if (const auto* o = std::get_if<io::OnboardSample>(&e)) {
+  } else if (const auto* o = std::get_if<sensor::OnboardSample>(&e)) {
     t->on_onboard(*o);
-  } else if (const auto* p = std::get_if<io::PanTiltSample>(&e)) {
+  } else if (const auto* p = std::get_if<sensor::PanTiltSample>(&e)) {
     t->on_pantilt(*p);
   }
 }

@@ -44,9 +44,9 @@ class Agent {
   std::string apply_controller(const protocol::SetController& c);
   void keep_transfer(const protocol::Transfer& t);
   /// Source thread: makes the vision loops for the source's cameras; "" or why not.
-  std::string open_loops(io::FrameSource& source);
+  std::string open_loops(sensor::FrameSource& source);
   void close_loops();
-  void dispatch(const io::Event& e);
+  void dispatch(const sensor::Event& e);
   /// The tracking loop, if the source has a tracking camera (any thread).
   std::shared_ptr<TrackingLoop> tracking_loop() const;
   /// Posts `m` to the I/O thread for every live peer.
@@ -54,7 +54,7 @@ class Agent {
   void log(const std::string& line) const;
   /// Checks --source (scenario, dataset, device) and returns what the pump will open; an error
   /// is one line for the operator.
-  protocol::Result<SourcePump::Factory, std::string> prepare_source();
+  base::Result<SourcePump::Factory, std::string> prepare_source();
 
   AgentOptions options_;
   std::optional<protocol::Key> key_;

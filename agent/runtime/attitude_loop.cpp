@@ -11,9 +11,9 @@ constexpr const char* kHeader =
 
 }  // namespace
 
-protocol::Result<std::unique_ptr<AttitudeLoop>, std::string> AttitudeLoop::create(
-    const io::CameraInfo& camera, VisionLoopConfig config, Publish publish) {
-  if (camera.model != io::CameraInfo::Model::omni) {
+base::Result<std::unique_ptr<AttitudeLoop>, std::string> AttitudeLoop::create(
+    const sensor::CameraInfo& camera, VisionLoopConfig config, Publish publish) {
+  if (camera.model != sensor::CameraInfo::Model::omni) {
     return "attitude: " + camera.name + " is not an omni camera";
   }
   std::unique_ptr<CsvFile> csv;
@@ -27,7 +27,8 @@ protocol::Result<std::unique_ptr<AttitudeLoop>, std::string> AttitudeLoop::creat
   return loop;
 }
 
-AttitudeLoop::AttitudeLoop(const io::CameraInfo& camera, VisionLoopConfig config, Publish publish)
+AttitudeLoop::AttitudeLoop(const sensor::CameraInfo& camera, VisionLoopConfig config,
+                           Publish publish)
     : camera_(camera.name),
       skyline_(camera.omni(), camera.body_T_sensor, camera.mask),
       compass_(camera.omni(), camera.body_T_sensor, camera.mask),
@@ -39,12 +40,12 @@ AttitudeLoop::~AttitudeLoop() {
   worker_.reset();
 }
 
-void AttitudeLoop::on_frame(const io::Frame& frame) {
+void AttitudeLoop::on_frame(const sensor::Frame& frame) {
   if (frame.image.empty() || frame.image.type() != CV_8UC3) return;
   worker_->submit([this, frame] { process(frame); });
 }
 
-void AttitudeLoop::process(const io::Frame& frame) {
+void AttitudeLoop::process(const sensor::Frame& frame) {
   const attitude::SkylineEstimate s = skyline_.estimate(frame.image);
   std::optional<geometry::EulerZyx> level;
   if (s.valid) level = geometry::EulerZyx{s.roll_rad, s.pitch_rad, 0};

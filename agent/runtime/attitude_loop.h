@@ -17,10 +17,10 @@
 
 #include "attitude/compass.h"
 #include "attitude/skyline.h"
-#include "io/frame_source.h"
 #include "protocol/schema.h"
 #include "runtime/csv_file.h"
 #include "runtime/loop_worker.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::runtime {
 
@@ -34,20 +34,20 @@ class AttitudeLoop {
   using Publish = std::function<void(const protocol::AttitudeEstimate&)>;
 
   /// Fails when the camera is not an omni camera or attitude.csv cannot be created.
-  static protocol::Result<std::unique_ptr<AttitudeLoop>, std::string> create(
-      const io::CameraInfo& camera, VisionLoopConfig config, Publish publish);
+  static base::Result<std::unique_ptr<AttitudeLoop>, std::string> create(
+      const sensor::CameraInfo& camera, VisionLoopConfig config, Publish publish);
   ~AttitudeLoop();
 
   const std::string& camera() const { return camera_; }
-  void on_frame(const io::Frame& frame);
+  void on_frame(const sensor::Frame& frame);
   protocol::LoopStat stat(std::int64_t now_ns) const { return worker_->stat(now_ns); }
   std::string error() const { return csv_ ? csv_->error() : std::string(); }
   /// "" or the frames the loop failed on (LoopWorker::failure).
   std::string failure() const { return worker_->failure(); }
 
  private:
-  AttitudeLoop(const io::CameraInfo& camera, VisionLoopConfig config, Publish publish);
-  void process(const io::Frame& frame);
+  AttitudeLoop(const sensor::CameraInfo& camera, VisionLoopConfig config, Publish publish);
+  void process(const sensor::Frame& frame);
 
   std::string camera_;
   attitude::SkylineAttitude skyline_;

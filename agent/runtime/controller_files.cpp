@@ -7,7 +7,7 @@
 
 namespace vireo::runtime {
 
-protocol::Result<std::unique_ptr<control::ControllerSet>, std::string> load_controllers(
+base::Result<std::unique_ptr<control::ControllerSet>, std::string> load_controllers(
     const std::filesystem::path& dir) {
   std::map<std::string, std::string> texts, origins;
   std::string errors;

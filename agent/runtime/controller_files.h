@@ -6,14 +6,14 @@
 #include <memory>
 #include <string>
 
+#include "base/result.h"
 #include "control/controller_set.h"
-#include "protocol/result.h"
 
 namespace vireo::runtime {
 
 /// DIR/pan.json, DIR/tilt.json, DIR/heading.json, or every reason they cannot run
 /// ("DIR/tilt.json: cannot read", "DIR/pan.json: inputs[0].range: ...").
-protocol::Result<std::unique_ptr<control::ControllerSet>, std::string> load_controllers(
+base::Result<std::unique_ptr<control::ControllerSet>, std::string> load_controllers(
     const std::filesystem::path& dir);
 
 }  // namespace vireo::runtime

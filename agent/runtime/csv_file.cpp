@@ -8,7 +8,7 @@
 
 namespace vireo::runtime {
 
-protocol::Result<std::unique_ptr<CsvFile>, std::string> CsvFile::create(
+base::Result<std::unique_ptr<CsvFile>, std::string> CsvFile::create(
     const std::filesystem::path& dir, const std::string& name, const std::string& header) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -10,14 +10,14 @@
 #include <memory>
 #include <string>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::runtime {
 
 class CsvFile {
  public:
   /// Creates (truncates) DIR/name with `header` (no newline); the reason names the path.
-  static protocol::Result<std::unique_ptr<CsvFile>, std::string> create(
+  static base::Result<std::unique_ptr<CsvFile>, std::string> create(
       const std::filesystem::path& dir, const std::string& name, const std::string& header);
   ~CsvFile();
   CsvFile(const CsvFile&) = delete;

@@ -76,7 +76,7 @@ CLI::Validator source_spec() {
 
 }  // namespace
 
-protocol::Result<ScriptedSelect, std::string> parse_select(const std::string& text) {
+base::Result<ScriptedSelect, std::string> parse_select(const std::string& text) {
   ScriptedSelect s;
   const auto colon = text.find(':');
   const auto at = text.rfind('@');

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::runtime {
 
@@ -23,7 +23,7 @@ struct ScriptedSelect {
 };
 
 /// Parses the --select text, or says what is wrong with it.
-protocol::Result<ScriptedSelect, std::string> parse_select(const std::string& text);
+base::Result<ScriptedSelect, std::string> parse_select(const std::string& text);
 
 struct AgentOptions {
   /// Where frames come from: "none" (link only), "sim", "dataset:DIR", "v4l2:/dev/videoN",

@@ -5,14 +5,14 @@
 
 namespace vireo::runtime {
 
-protocol::Result<control::ServoConfig, std::string> servo_config(const io::CameraInfo& camera) {
+base::Result<control::ServoConfig, std::string> servo_config(const sensor::CameraInfo& camera) {
   const std::string who = camera.name + ": ";
   if (!camera.pantilt) {
     return who +
            "no pantilt: block in its sensor.yaml (pan_range_rad, tilt_range_rad; "
            "docs/datasets.md), so no platform to servo";
   }
-  if (camera.model != io::CameraInfo::Model::pinhole || camera.intrinsics.size() != 4) {
+  if (camera.model != sensor::CameraInfo::Model::pinhole || camera.intrinsics.size() != 4) {
     return who + "servoing needs a pinhole camera's focal lengths (fu, fv)";
   }
   const double fu = camera.intrinsics[0], fv = camera.intrinsics[1];
@@ -20,7 +20,7 @@ protocol::Result<control::ServoConfig, std::string> servo_config(const io::Camer
     return who + "focal lengths must be positive";
   }
   if (camera.width <= 0 || camera.height <= 0) return who + "no resolution";
-  const io::PanTiltMount& m = *camera.pantilt;
+  const sensor::PanTiltMount& m = *camera.pantilt;
   auto bad = [](double lo, double hi) {
     return !(std::isfinite(lo) && std::isfinite(hi) && hi > lo);
   };
@@ -34,7 +34,7 @@ protocol::Result<control::ServoConfig, std::string> servo_config(const io::Camer
   c.image_width_px = camera.width;
   c.image_height_px = camera.height;
   c.pan_min_cmd = c.tilt_min_cmd = 0;
-  c.pan_max_cmd = c.tilt_max_cmd = io::PanTiltMount::kMaxCmd;
+  c.pan_max_cmd = c.tilt_max_cmd = sensor::PanTiltMount::kMaxCmd;
   c.pan_rad_per_cnt = m.pan_rad_per_cmd();
   c.tilt_rad_per_cnt = m.tilt_rad_per_cmd();
   c.tilt_min_rad = m.tilt_min_rad;

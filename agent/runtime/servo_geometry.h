@@ -1,11 +1,11 @@
 /// @file
 /// The servoing's platform geometry from the tracking camera's own calibration, not the
 /// simulator's: every geometric field of control::ServoConfig comes from the camera's
-/// io::CameraInfo (its sensor.yaml, or the simulator's rig for `--source sim`).
+/// sensor::CameraInfo (its sensor.yaml, or the simulator's rig for `--source sim`).
 ///
 ///   image_width_px, image_height_px  resolution
 ///   pan_rad_per_cnt, tilt_rad_per_cnt  the mount's pan_range_rad / tilt_range_rad over the
-///                                      0..255 command scale (io::PanTiltMount)
+///                                      0..255 command scale (sensor::PanTiltMount)
 ///   tilt_min_rad                     tilt at count 0
 ///   pan_px_per_cnt, tilt_px_per_cnt  fu, fv (px) times those
 ///   pan_ahead_cmd                    the count at pan 0 rad (camera along the nose)
@@ -18,14 +18,14 @@
 
 #include <string>
 
+#include "base/result.h"
 #include "control/servoing.h"
-#include "io/frame_source.h"
-#include "protocol/result.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::runtime {
 
 /// The ServoConfig for `camera` (heading switch off, options at their defaults), or why the
 /// camera cannot be servoed: "cam_track: no pantilt: block in its sensor.yaml (...)".
-protocol::Result<control::ServoConfig, std::string> servo_config(const io::CameraInfo& camera);
+base::Result<control::ServoConfig, std::string> servo_config(const sensor::CameraInfo& camera);
 
 }  // namespace vireo::runtime

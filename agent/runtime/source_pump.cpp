@@ -69,7 +69,7 @@ int SourcePump::run_source() {
     log_("vireo-agent: " + made.error());
     return 1;
   }
-  std::unique_ptr<io::FrameSource> source = std::move(*made);
+  std::unique_ptr<sensor::FrameSource> source = std::move(*made);
   if (config_.realtime && !source->live()) {
     source = std::make_unique<io::PacedSource>(std::move(source));
   }
@@ -93,7 +93,7 @@ int SourcePump::run_source() {
   return code;
 }
 
-int SourcePump::pump(io::FrameSource& source) {
+int SourcePump::pump(sensor::FrameSource& source) {
   std::unique_ptr<io::DatasetWriter> writer;
   if (config_.record_dir) {
     auto w = io::DatasetWriter::create(*config_.record_dir, source.cameras());
@@ -119,12 +119,12 @@ int SourcePump::pump(io::FrameSource& source) {
   bool duration_reached = false;
 
   while (!stop_) {
-    std::optional<io::Event> e = source.next();
+    std::optional<sensor::Event> e = source.next();
     if (!e) {
       duration_reached = config_.source_enforces_duration && config_.duration_s > 0;
       break;
     }
-    const std::int64_t t = io::stamp_ns(*e);
+    const std::int64_t t = sensor::stamp_ns(*e);
     PumpStats s;
     {
       std::lock_guard lock(mutex_);
@@ -134,7 +134,7 @@ int SourcePump::pump(io::FrameSource& source) {
         break;
       }
       ++stats_.events;
-      if (std::holds_alternative<io::Frame>(*e)) ++stats_.frames;
+      if (std::holds_alternative<sensor::Frame>(*e)) ++stats_.frames;
       stats_.last_stamp_ns = t;
       s = stats_;
     }

@@ -17,8 +17,8 @@
 #include <string>
 #include <thread>
 
-#include "io/frame_source.h"
-#include "protocol/result.h"
+#include "base/result.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::runtime {
 
@@ -44,7 +44,7 @@ std::string progress_line(std::uint64_t frames, double elapsed_s, double done_s,
 
 class SourcePump {
  public:
-  using Factory = std::function<protocol::Result<std::unique_ptr<io::FrameSource>, std::string>()>;
+  using Factory = std::function<base::Result<std::unique_ptr<sensor::FrameSource>, std::string>()>;
   using Log = std::function<void(const std::string&)>;
   /// Called once on the pump thread when the pump ends by itself: 0 = source ended or the
   /// duration was reached, 1 = a failure (logged), 2 = on_open refused the source. A failure
@@ -56,10 +56,10 @@ class SourcePump {
   ~SourcePump();
 
   /// Consumers of every event (set before start()).
-  std::function<void(const io::Event&)> on_event;
+  std::function<void(const sensor::Event&)> on_event;
   /// Called once the source exists, before its first event (set before start()). A non-empty
   /// answer is an error for the operator: it is logged and the pump ends with exit code 2.
-  std::function<std::string(io::FrameSource&)> on_open;
+  std::function<std::string(sensor::FrameSource&)> on_open;
   /// Called after the last event, while the source still exists (set before start()).
   std::function<void()> on_close;
 
@@ -69,12 +69,12 @@ class SourcePump {
   PumpStats stats() const;
   /// The source's actuators once it exists (nullptr before, after, or for sources without any).
   /// Use it from `on_event` (the pump thread) or while the pump runs.
-  io::Actuators* actuators() const { return actuators_.load(); }
+  sensor::Actuators* actuators() const { return actuators_.load(); }
 
  private:
   void run();
   int run_source();
-  int pump(io::FrameSource& source);
+  int pump(sensor::FrameSource& source);
 
   Factory factory_;
   PumpConfig config_;
@@ -82,7 +82,7 @@ class SourcePump {
   Finished finished_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
-  std::atomic<io::Actuators*> actuators_{nullptr};
+  std::atomic<sensor::Actuators*> actuators_{nullptr};
   mutable std::mutex mutex_;
   PumpStats stats_;
 };

@@ -10,8 +10,8 @@ constexpr const char* kHeader =
 
 }  // namespace
 
-protocol::Result<std::unique_ptr<StereoLoop>, std::string> StereoLoop::create(
-    const io::CameraInfo& left, const io::CameraInfo& right, VisionLoopConfig config,
+base::Result<std::unique_ptr<StereoLoop>, std::string> StereoLoop::create(
+    const sensor::CameraInfo& left, const sensor::CameraInfo& right, VisionLoopConfig config,
     Publish publish) {
   auto rig = stereo::make_rig(left, right);
   if (!rig) return "stereo: " + rig.error();
@@ -39,7 +39,7 @@ StereoLoop::~StereoLoop() {
   worker_.reset();
 }
 
-void StereoLoop::on_frame(const io::Frame& frame) {
+void StereoLoop::on_frame(const sensor::Frame& frame) {
   if (frame.image.empty()) return;
   if (frame.camera == left_name_) {
     pending_left_ = frame;
@@ -57,7 +57,7 @@ void StereoLoop::on_frame(const io::Frame& frame) {
   }
 }
 
-void StereoLoop::process(const io::Frame& left, const io::Frame& right) {
+void StereoLoop::process(const sensor::Frame& left, const sensor::Frame& right) {
   const stereo::OdometryEstimate e = odometry_.update(left.image, right.image, left.stamp_ns);
   const bool height_valid = e.height.valid;
   const std::string reason = e.reason;

@@ -12,11 +12,11 @@
 #include <optional>
 #include <string>
 
-#include "io/frame_source.h"
 #include "protocol/schema.h"
 #include "runtime/attitude_loop.h"
 #include "runtime/csv_file.h"
 #include "runtime/loop_worker.h"
+#include "sensor/frame_source.h"
 #include "stereo/odometry.h"
 
 namespace vireo::runtime {
@@ -27,12 +27,12 @@ class StereoLoop {
 
   /// Fails with the calibration's reason (zero baseline, sizes) or when stereo.csv cannot be
   /// created.
-  static protocol::Result<std::unique_ptr<StereoLoop>, std::string> create(
-      const io::CameraInfo& left, const io::CameraInfo& right, VisionLoopConfig config,
+  static base::Result<std::unique_ptr<StereoLoop>, std::string> create(
+      const sensor::CameraInfo& left, const sensor::CameraInfo& right, VisionLoopConfig config,
       Publish publish);
   ~StereoLoop();
 
-  void on_frame(const io::Frame& frame);
+  void on_frame(const sensor::Frame& frame);
   protocol::LoopStat stat(std::int64_t now_ns) const { return worker_->stat(now_ns); }
   std::string error() const { return csv_ ? csv_->error() : std::string(); }
   /// "" or the frames the loop failed on (LoopWorker::failure).
@@ -41,14 +41,14 @@ class StereoLoop {
  private:
   StereoLoop(stereo::StereoRig rig, std::string left, std::string right, VisionLoopConfig config,
              Publish publish);
-  void process(const io::Frame& left, const io::Frame& right);
+  void process(const sensor::Frame& left, const sensor::Frame& right);
 
   std::string left_name_, right_name_;
   stereo::StereoOdometry odometry_;
   Publish publish_;
   std::unique_ptr<CsvFile> csv_;
-  std::optional<io::Frame> pending_left_, pending_right_;  ///< source thread only
-  std::unique_ptr<LoopWorker> worker_;                     ///< last: joined first
+  std::optional<sensor::Frame> pending_left_, pending_right_;  ///< source thread only
+  std::unique_ptr<LoopWorker> worker_;                         ///< last: joined first
 };
 
 }  // namespace vireo::runtime

@@ -14,7 +14,7 @@ namespace vireo::runtime {
 using protocol::CameraDesc;
 using protocol::SetThumbnails;
 
-protocol::StateEstimate to_estimate(const sim::StateSample& s) {
+protocol::StateEstimate to_estimate(const sensor::StateSample& s) {
   const geometry::EulerZyx e = geometry::euler_from_rotation(s.world_q_body.toRotationMatrix());
   protocol::StateEstimate out;
   out.valid = 1;
@@ -30,7 +30,7 @@ protocol::StateEstimate to_estimate(const sim::StateSample& s) {
   return out;
 }
 
-protocol::ThumbnailInfo make_thumbnail(const io::Frame& frame, int max_width, int quality,
+protocol::ThumbnailInfo make_thumbnail(const sensor::Frame& frame, int max_width, int quality,
                                        std::vector<std::uint8_t>& jpeg) {
   const cv::Mat& image = frame.image;
   cv::Mat small = image;
@@ -75,11 +75,11 @@ std::string check_thumbnails(const SetThumbnails& s, const std::vector<CameraDes
   return {};
 }
 
-void Telemetry::open(const io::FrameSource& source) {
+void Telemetry::open(const sensor::FrameSource& source) {
   std::lock_guard lock(mutex_);
   source_ = source.description();
   cameras_.clear();
-  for (const io::CameraInfo& c : source.cameras()) {
+  for (const sensor::CameraInfo& c : source.cameras()) {
     cameras_.push_back({c.name, static_cast<std::uint16_t>(c.width),
                         static_cast<std::uint16_t>(c.height), static_cast<float>(c.rate_hz)});
   }
@@ -89,8 +89,8 @@ void Telemetry::open(const io::FrameSource& source) {
   }
 }
 
-void Telemetry::observe(const io::Event& event) {
-  if (const auto* f = std::get_if<io::Frame>(&event)) {
+void Telemetry::observe(const sensor::Event& event) {
+  if (const auto* f = std::get_if<sensor::Frame>(&event)) {
     SetThumbnails s;
     const std::int64_t now = link::steady_now_ns();
     {
@@ -109,15 +109,15 @@ void Telemetry::observe(const io::Event& event) {
     return;
   }
   std::lock_guard lock(mutex_);
-  if (const auto* o = std::get_if<io::OnboardSample>(&event)) {
+  if (const auto* o = std::get_if<sensor::OnboardSample>(&event)) {
     state_.onboard = to_estimate(*o);
     state_.stamp_ns = std::max(state_.stamp_ns, o->stamp_ns);
     have_state_ = true;
-  } else if (const auto* t = std::get_if<io::TruthSample>(&event)) {
+  } else if (const auto* t = std::get_if<sensor::TruthSample>(&event)) {
     state_.truth = to_estimate(*t);
     state_.stamp_ns = std::max(state_.stamp_ns, t->stamp_ns);
     have_state_ = true;
-  } else if (const auto* p = std::get_if<io::PanTiltSample>(&event)) {
+  } else if (const auto* p = std::get_if<sensor::PanTiltSample>(&event)) {
     state_.pantilt_valid = 1;
     state_.pan_rad = static_cast<float>(p->pan_rad);
     state_.tilt_rad = static_cast<float>(p->tilt_rad);

@@ -15,17 +15,17 @@
 #include <string>
 #include <vector>
 
-#include "io/frame_source.h"
 #include "protocol/schema.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::runtime {
 
 /// The state fields of a source sample (Euler ZYX from the quaternion).
-protocol::StateEstimate to_estimate(const sim::StateSample& s);
+protocol::StateEstimate to_estimate(const sensor::StateSample& s);
 
 /// A thumbnail of `frame`: resized to at most `max_width` (keeping the aspect, INTER_AREA),
 /// JPEG at `quality`. Grey frames stay grey.
-protocol::ThumbnailInfo make_thumbnail(const io::Frame& frame, int max_width, int quality,
+protocol::ThumbnailInfo make_thumbnail(const sensor::Frame& frame, int max_width, int quality,
                                        std::vector<std::uint8_t>& jpeg);
 
 /// Why `s` cannot be streamed from `cameras`, or "" ("set_thumbnails: camera 'cam_x' unknown
@@ -38,8 +38,8 @@ class Telemetry {
   /// The encoded transfer (protocol/thumbnail.h) of one thumbnail.
   std::function<void(std::vector<std::uint8_t>)> on_thumbnail;
 
-  void open(const io::FrameSource& source);
-  void observe(const io::Event& event);
+  void open(const sensor::FrameSource& source);
+  void observe(const sensor::Event& event);
 
   /// The newest state; nullopt before the source gave any.
   std::optional<protocol::VehicleState> vehicle_state() const;

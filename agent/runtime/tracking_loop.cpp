@@ -39,7 +39,7 @@ std::vector<std::uint8_t> firing(const fuzzy::Controller& c, double err, double 
 
 // A frame the loop dropped under load is not in the ring, but the operator may have picked its
 // thumbnail; the nearest frame the loop kept, up to two frame periods away, stands in for it.
-tracking::TrackerConfig tracker_config(const io::CameraInfo& camera) {
+tracking::TrackerConfig tracker_config(const sensor::CameraInfo& camera) {
   tracking::TrackerConfig cfg;
   if (camera.rate_hz > 0) {
     cfg.stamp_tolerance_ns = std::max(
@@ -50,9 +50,9 @@ tracking::TrackerConfig tracker_config(const io::CameraInfo& camera) {
 
 }  // namespace
 
-protocol::Result<std::unique_ptr<TrackingLoop>, std::string> TrackingLoop::create(
-    const io::CameraInfo& camera, const control::ControllerSet& controllers,
-    io::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log) {
+base::Result<std::unique_ptr<TrackingLoop>, std::string> TrackingLoop::create(
+    const sensor::CameraInfo& camera, const control::ControllerSet& controllers,
+    sensor::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log) {
   std::unique_ptr<TrackingLoop> loop(new TrackingLoop(
       camera, controllers, actuators, std::move(config), std::move(publish), std::move(log)));
   if (!loop->servo_config_) {
@@ -67,9 +67,9 @@ protocol::Result<std::unique_ptr<TrackingLoop>, std::string> TrackingLoop::creat
   return loop;
 }
 
-TrackingLoop::TrackingLoop(const io::CameraInfo& camera, const control::ControllerSet& controllers,
-                           io::Actuators* actuators, TrackingLoopConfig config, Publish publish,
-                           Log log)
+TrackingLoop::TrackingLoop(const sensor::CameraInfo& camera,
+                           const control::ControllerSet& controllers, sensor::Actuators* actuators,
+                           TrackingLoopConfig config, Publish publish, Log log)
     : camera_(camera),
       controllers_(controllers),
       actuators_(actuators),
@@ -97,17 +97,17 @@ std::string TrackingLoop::error() const {
   return csv_ ? csv_->error() : std::string();
 }
 
-void TrackingLoop::on_onboard(const io::OnboardSample& s) {
+void TrackingLoop::on_onboard(const sensor::OnboardSample& s) {
   vehicle_yaw_rad_ = geometry::euler_from_rotation(s.world_q_body.toRotationMatrix()).yaw_rad;
 }
 
-void TrackingLoop::on_pantilt(const io::PanTiltSample& s) {
+void TrackingLoop::on_pantilt(const sensor::PanTiltSample& s) {
   pantilt_cmd_[0] = s.pan_cmd;
   pantilt_cmd_[1] = s.tilt_cmd;
   pantilt_reported_ = true;
 }
 
-void TrackingLoop::on_frame(const io::Frame& frame) {
+void TrackingLoop::on_frame(const sensor::Frame& frame) {
   if (frame.image.empty()) return;
   // What the loop needs from the source is captured now, so a lock-step run reads the same
   // values whatever the threads do.
@@ -203,7 +203,7 @@ void TrackingLoop::set_heading_control(bool on) {
   log_(std::string("heading control ") + (on ? "on" : "off"));
 }
 
-void TrackingLoop::process(const io::Frame& frame, double vehicle_yaw_rad, double pan_cmd,
+void TrackingLoop::process(const sensor::Frame& frame, double vehicle_yaw_rad, double pan_cmd,
                            double tilt_cmd, bool cmd_reported) {
   std::lock_guard lock(mutex_);
   last_pantilt_cmd_[0] = pan_cmd;
@@ -267,7 +267,7 @@ void TrackingLoop::process(const io::Frame& frame, double vehicle_yaw_rad, doubl
   publish_(m);
 }
 
-void TrackingLoop::row(const io::Frame& f, const tracking::TrackResult& r,
+void TrackingLoop::row(const sensor::Frame& f, const tracking::TrackResult& r,
                        const control::ServoTick& t) {
   if (!csv_) return;
   const bool valid = r.valid();

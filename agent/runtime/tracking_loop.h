@@ -30,12 +30,12 @@
 #include <string>
 
 #include "control/servoing.h"
-#include "io/frame_source.h"
 #include "protocol/schema.h"
 #include "runtime/csv_file.h"
 #include "runtime/loop_worker.h"
 #include "runtime/options.h"
 #include "runtime/servo_geometry.h"
+#include "sensor/frame_source.h"
 #include "tracking/tracker.h"
 
 namespace vireo::runtime {
@@ -53,9 +53,9 @@ class TrackingLoop {
   using Log = std::function<void(const std::string&)>;
 
   /// Fails when tracking.csv cannot be created.
-  static protocol::Result<std::unique_ptr<TrackingLoop>, std::string> create(
-      const io::CameraInfo& camera, const control::ControllerSet& controllers,
-      io::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log);
+  static base::Result<std::unique_ptr<TrackingLoop>, std::string> create(
+      const sensor::CameraInfo& camera, const control::ControllerSet& controllers,
+      sensor::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log);
   ~TrackingLoop();
 
   const std::string& camera() const { return camera_.name; }
@@ -64,9 +64,9 @@ class TrackingLoop {
   const std::string& no_servo_reason() const { return no_servo_reason_; }
 
   // Source thread.
-  void on_frame(const io::Frame& frame);
-  void on_onboard(const io::OnboardSample& s);
-  void on_pantilt(const io::PanTiltSample& s);
+  void on_frame(const sensor::Frame& frame);
+  void on_onboard(const sensor::OnboardSample& s);
+  void on_pantilt(const sensor::PanTiltSample& s);
 
   // Any thread (operator commands): "" when applied, else the reason.
   std::string select(const protocol::SelectTemplate& s);
@@ -80,18 +80,18 @@ class TrackingLoop {
   std::string failure() const { return worker_->failure(); }
 
  private:
-  TrackingLoop(const io::CameraInfo& camera, const control::ControllerSet& controllers,
-               io::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log);
-  void process(const io::Frame& frame, double vehicle_yaw_rad, double pan_cmd, double tilt_cmd,
+  TrackingLoop(const sensor::CameraInfo& camera, const control::ControllerSet& controllers,
+               sensor::Actuators* actuators, TrackingLoopConfig config, Publish publish, Log log);
+  void process(const sensor::Frame& frame, double vehicle_yaw_rad, double pan_cmd, double tilt_cmd,
                bool cmd_reported);
   /// "" when applied (and *used_frame_id, when given, is the ring frame the template came from).
   std::string apply_selection(const cv::Rect2d& box, std::optional<std::uint64_t> frame_id,
                               std::int64_t stamp_ns, std::uint64_t* used_frame_id = nullptr);
-  void row(const io::Frame& f, const tracking::TrackResult& r, const control::ServoTick& t);
+  void row(const sensor::Frame& f, const tracking::TrackResult& r, const control::ServoTick& t);
 
-  io::CameraInfo camera_;
+  sensor::CameraInfo camera_;
   const control::ControllerSet& controllers_;
-  io::Actuators* actuators_;
+  sensor::Actuators* actuators_;
   TrackingLoopConfig config_;
   Publish publish_;
   Log log_;

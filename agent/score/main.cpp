@@ -33,7 +33,7 @@ int score_tracking(const std::string& dataset, const std::string& estimates,
     std::fprintf(stderr, "vireo-score: %s\n", data.error().c_str());
     return 2;
   }
-  const int cam = io::camera_index(data->cameras(), camera);
+  const int cam = sensor::camera_index(data->cameras(), camera);
   if (cam < 0) {
     std::fprintf(stderr, "vireo-score: %s has no camera %s\n", dataset.c_str(), camera.c_str());
     return 2;
@@ -128,7 +128,7 @@ static int run(int argc, char** argv) {
   }
   struct Reference {
     const char* name;
-    std::vector<sim::StateSample> states;
+    std::vector<sensor::StateSample> states;
   } refs[2] = {{"truth", {}}, {"onboard", {}}};
   for (const auto& t : data->truth()) refs[0].states.push_back(t);
   for (const auto& o : data->onboard()) refs[1].states.push_back(o);

@@ -12,16 +12,17 @@ namespace {
 using geometry::deg;
 
 // The state at `t` (linear position, slerp attitude), or nullopt outside the span.
-std::optional<sim::StateSample> state_at(const std::vector<sim::StateSample>& s, std::int64_t t) {
+std::optional<sensor::StateSample> state_at(const std::vector<sensor::StateSample>& s,
+                                            std::int64_t t) {
   if (s.empty() || t < s.front().stamp_ns || t > s.back().stamp_ns) return std::nullopt;
-  auto hi = std::lower_bound(s.begin(), s.end(), t, [](const sim::StateSample& a, std::int64_t v) {
-    return a.stamp_ns < v;
-  });
+  auto hi =
+      std::lower_bound(s.begin(), s.end(), t,
+                       [](const sensor::StateSample& a, std::int64_t v) { return a.stamp_ns < v; });
   if (hi->stamp_ns == t || hi == s.begin()) return *hi;
   const auto lo = hi - 1;
   const double w =
       static_cast<double>(t - lo->stamp_ns) / static_cast<double>(hi->stamp_ns - lo->stamp_ns);
-  sim::StateSample out = *lo;
+  sensor::StateSample out = *lo;
   out.stamp_ns = t;
   out.world_p_m = (1 - w) * lo->world_p_m + w * hi->world_p_m;
   out.world_v_mps = (1 - w) * lo->world_v_mps + w * hi->world_v_mps;
@@ -29,7 +30,7 @@ std::optional<sim::StateSample> state_at(const std::vector<sim::StateSample>& s,
   return out;
 }
 
-geometry::EulerZyx euler(const sim::StateSample& s) {
+geometry::EulerZyx euler(const sensor::StateSample& s) {
   return geometry::euler_from_rotation(s.world_q_body.toRotationMatrix());
 }
 
@@ -58,7 +59,7 @@ class Accumulator {
 
 }  // namespace
 
-protocol::Result<std::vector<AttitudeRow>, std::string> read_attitude_csv(const std::string& path) {
+base::Result<std::vector<AttitudeRow>, std::string> read_attitude_csv(const std::string& path) {
   auto t = read_table(path, {"timestamp_ns", "roll_rad", "pitch_rad", "yaw_rad", "valid"});
   if (!t) return t.error();
   const bool split =
@@ -94,7 +95,7 @@ protocol::Result<std::vector<AttitudeRow>, std::string> read_attitude_csv(const 
   return out;
 }
 
-protocol::Result<std::vector<StereoRow>, std::string> read_stereo_csv(const std::string& path) {
+base::Result<std::vector<StereoRow>, std::string> read_stereo_csv(const std::string& path) {
   auto t = read_table(path, {"timestamp_ns", "height_m", "x_m", "y_m", "yaw_rad", "valid"});
   if (!t) return t.error();
   Columns c(*t, path);
@@ -123,7 +124,7 @@ protocol::Result<std::vector<StereoRow>, std::string> read_stereo_csv(const std:
 }
 
 AttitudeScore score_attitude(const std::vector<AttitudeRow>& rows,
-                             const std::vector<sim::StateSample>& states) {
+                             const std::vector<sensor::StateSample>& states) {
   AttitudeScore s;
   Accumulator roll, pitch, yaw;
   std::optional<double> yaw0_ref, yaw0_est;
@@ -159,10 +160,10 @@ AttitudeScore score_attitude(const std::vector<AttitudeRow>& rows,
 }
 
 StereoScore score_stereo(const std::vector<StereoRow>& rows,
-                         const std::vector<sim::StateSample>& states) {
+                         const std::vector<sensor::StateSample>& states) {
   StereoScore s;
   Accumulator height, x, y, yaw;
-  std::optional<sim::StateSample> first, previous;
+  std::optional<sensor::StateSample> first, previous;
   double first_yaw = 0, ref_yaw_unwrapped = 0, height_sum = 0;
   std::optional<std::pair<double, double>> last_error;
   for (const StereoRow& r : rows) {

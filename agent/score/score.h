@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "protocol/result.h"
-#include "sim/samples.h"
+#include "base/result.h"
+#include "sensor/samples.h"
 
 namespace vireo::score {
 
@@ -32,8 +32,8 @@ struct StereoRow {
 };
 
 /// Reads attitude.csv / stereo.csv as the agent writes them; errors name file, line and field.
-protocol::Result<std::vector<AttitudeRow>, std::string> read_attitude_csv(const std::string& path);
-protocol::Result<std::vector<StereoRow>, std::string> read_stereo_csv(const std::string& path);
+base::Result<std::vector<AttitudeRow>, std::string> read_attitude_csv(const std::string& path);
+base::Result<std::vector<StereoRow>, std::string> read_stereo_csv(const std::string& path);
 
 /// Error statistics of one quantity (estimate minus reference).
 struct Stats {
@@ -58,9 +58,9 @@ struct StereoScore {
 
 /// Preconditions: `states` sorted by stamp, non-empty. Rows outside the states' span are skipped.
 AttitudeScore score_attitude(const std::vector<AttitudeRow>& rows,
-                             const std::vector<sim::StateSample>& states);
+                             const std::vector<sensor::StateSample>& states);
 /// The ground is the plane z = 0 of the world (the simulator's); height reference = -p_z.
 StereoScore score_stereo(const std::vector<StereoRow>& rows,
-                         const std::vector<sim::StateSample>& states);
+                         const std::vector<sensor::StateSample>& states);
 
 }  // namespace vireo::score

@@ -22,8 +22,8 @@ std::vector<std::string> fields_of(const std::string& line) {
 
 }  // namespace
 
-protocol::Result<Table, std::string> read_table(const std::string& path,
-                                                const std::vector<std::string>& needed) {
+base::Result<Table, std::string> read_table(const std::string& path,
+                                            const std::vector<std::string>& needed) {
   std::ifstream in(path);
   if (!in) return path + ": cannot read";
   Table t;
@@ -45,8 +45,8 @@ protocol::Result<Table, std::string> read_table(const std::string& path,
   return t;
 }
 
-protocol::Result<std::int64_t, std::string> Columns::stamp_ns(std::size_t r,
-                                                              const std::string& name) const {
+base::Result<std::int64_t, std::string> Columns::stamp_ns(std::size_t r,
+                                                          const std::string& name) const {
   const auto it = std::find(t_.header.begin(), t_.header.end(), name);
   const auto c = static_cast<std::size_t>(it - t_.header.begin());
   const std::string where = path_ + ":" + std::to_string(t_.line_of[r]) + ": " + name + ": ";
@@ -64,8 +64,7 @@ bool Columns::has(const std::string& name) const {
   return std::find(t_.header.begin(), t_.header.end(), name) != t_.header.end();
 }
 
-protocol::Result<double, std::string> Columns::number(std::size_t r,
-                                                      const std::string& name) const {
+base::Result<double, std::string> Columns::number(std::size_t r, const std::string& name) const {
   const auto it = std::find(t_.header.begin(), t_.header.end(), name);
   const auto c = static_cast<std::size_t>(it - t_.header.begin());
   const std::string where = path_ + ":" + std::to_string(t_.line_of[r]) + ": " + name + ": ";

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::score {
 
@@ -18,8 +18,8 @@ struct Table {
 };
 
 /// Reads `path`; fails when it cannot be read, is empty, or lacks a column in `needed`.
-protocol::Result<Table, std::string> read_table(const std::string& path,
-                                                const std::vector<std::string>& needed);
+base::Result<Table, std::string> read_table(const std::string& path,
+                                            const std::vector<std::string>& needed);
 
 /// Numbers by column name.
 class Columns {
@@ -27,12 +27,11 @@ class Columns {
   Columns(const Table& t, std::string path) : t_(t), path_(std::move(path)) {}
   /// The number in column `name` (one of the table's) of row `r`; "nan" reads as NaN; otherwise
   /// the reason ("FILE:12: roll_rad: 'x' is not a number").
-  protocol::Result<double, std::string> number(std::size_t r, const std::string& name) const;
+  base::Result<double, std::string> number(std::size_t r, const std::string& name) const;
   /// A timestamp: a non-negative integer of ns, as the agent writes them; "nan", "inf" or
   /// "1e30" would be undefined as an int64 ("FILE:12: timestamp_ns: 'nan' is not a time (an
   /// integer of ns, 0 or more)").
-  protocol::Result<std::int64_t, std::string> stamp_ns(std::size_t r,
-                                                       const std::string& name) const;
+  base::Result<std::int64_t, std::string> stamp_ns(std::size_t r, const std::string& name) const;
   bool has(const std::string& name) const;
 
  private:

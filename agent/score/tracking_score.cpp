@@ -11,7 +11,7 @@
 
 namespace vireo::score {
 
-protocol::Result<std::vector<BenchmarkBox>, std::string> read_boxes(const std::string& path) {
+base::Result<std::vector<BenchmarkBox>, std::string> read_boxes(const std::string& path) {
   std::ifstream in(path);
   if (!in) return path + ": cannot read";
   std::vector<BenchmarkBox> out;
@@ -48,7 +48,7 @@ protocol::Result<std::vector<BenchmarkBox>, std::string> read_boxes(const std::s
   return out;
 }
 
-protocol::Result<std::vector<TrackedRow>, std::string> read_tracking_csv(const std::string& path) {
+base::Result<std::vector<TrackedRow>, std::string> read_tracking_csv(const std::string& path) {
   auto t = read_table(path, {"timestamp_ns", "u_px", "v_px", "valid"});
   if (!t) return t.error();
   const Columns c(*t, path);

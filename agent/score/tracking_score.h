@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::score {
 
@@ -26,7 +26,7 @@ struct BenchmarkBox {
 };
 
 /// Reads `x,y,w,h` lines (commas, spaces or tabs; 1-based as UAV123/OTB write them).
-protocol::Result<std::vector<BenchmarkBox>, std::string> read_boxes(const std::string& path);
+base::Result<std::vector<BenchmarkBox>, std::string> read_boxes(const std::string& path);
 
 struct TrackedRow {
   std::int64_t stamp_ns = 0;
@@ -36,7 +36,7 @@ struct TrackedRow {
 };
 
 /// Reads tracking.csv as the agent writes it (design.md §3.1, box_w_px/box_h_px optional).
-protocol::Result<std::vector<TrackedRow>, std::string> read_tracking_csv(const std::string& path);
+base::Result<std::vector<TrackedRow>, std::string> read_tracking_csv(const std::string& path);
 
 struct TrackingScore {
   int frames = 0;                   ///< frames with a box present

@@ -13,16 +13,6 @@ geometry::Mat3 down_looking_R() {
   return R;
 }
 
-camera::PinholeCamera pinhole_from_fov(int width, int height, double hfov_rad) {
-  camera::PinholeCamera c;
-  c.width = width;
-  c.height = height;
-  c.fu = c.fv = (width / 2.0) / std::tan(hfov_rad / 2);
-  c.cu = (width - 1) / 2.0;
-  c.cv = (height - 1) / 2.0;
-  return c;
-}
-
 std::vector<CameraSpec> default_rig(const RigParams& rig, const PanTiltParams& pantilt) {
   std::vector<CameraSpec> cams;
 
@@ -38,7 +28,7 @@ std::vector<CameraSpec> default_rig(const RigParams& rig, const PanTiltParams& p
   for (int side = 0; side < 2; ++side) {
     CameraSpec s;
     s.name = side == 0 ? "cam_left" : "cam_right";
-    s.pinhole = pinhole_from_fov(320, 240, geometry::rad(60));
+    s.pinhole = camera::pinhole_from_fov(320, 240, geometry::rad(60));
     s.rate_hz = 15;
     s.body_T_sensor = geometry::Pose::Identity();
     const double y = (side == 0 ? -0.5 : 0.5) * rig.stereo_baseline_m;
@@ -49,7 +39,7 @@ std::vector<CameraSpec> default_rig(const RigParams& rig, const PanTiltParams& p
 
   CameraSpec track;
   track.name = "cam_track";
-  track.pinhole = pinhole_from_fov(640, 480, geometry::rad(50));
+  track.pinhole = camera::pinhole_from_fov(640, 480, geometry::rad(50));
   track.rate_hz = 30;
   track.on_pantilt = true;
   track.body_T_sensor = pantilt_body_T_camera(pantilt, 0, 0);

@@ -61,7 +61,4 @@ geometry::Mat3 down_looking_R();
 /// (320x240 @ 15 Hz), cam_track (640x480 @ 30 Hz) on the pan-tilt platform.
 std::vector<CameraSpec> default_rig(const RigParams& rig, const PanTiltParams& pantilt);
 
-/// A pinhole camera with square pixels, centred principal point and a horizontal field of view.
-camera::PinholeCamera pinhole_from_fov(int width, int height, double hfov_rad);
-
 }  // namespace vireo::sim

@@ -3,12 +3,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/yaml_fields.h"
+#include "text/yaml_fields.h"
 
 namespace vireo::sim {
 
 using geometry::rad;
 using geometry::Vec3;
+namespace yaml = text::yaml;
 using yaml::Map;
 
 std::string to_string(PilotMode m) {
@@ -308,7 +309,7 @@ void parse_camera(Map c, CameraSpec& spec) {
   if (spec.model == CameraModel::pinhole) {
     if (c.has("hfov_deg")) {
       const double hfov = rad(c.number_in("hfov_deg", 60, 5, 170));
-      const auto k = pinhole_from_fov(spec.pinhole.width, spec.pinhole.height, hfov);
+      const auto k = camera::pinhole_from_fov(spec.pinhole.width, spec.pinhole.height, hfov);
       spec.pinhole.fu = k.fu;
       spec.pinhole.fv = k.fv;
     }
@@ -353,8 +354,8 @@ void parse_cameras(Map c, Scenario& s) {
 
 }  // namespace
 
-protocol::Result<Scenario, std::string> parse_scenario(const std::string& text,
-                                                       const std::string& source) {
+base::Result<Scenario, std::string> parse_scenario(const std::string& text,
+                                                   const std::string& source) {
   try {
     Scenario s = default_scenario();
     Map root(yaml::load_document(text, source), source, "");

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/result.h"
+#include "base/result.h"
 #include "render/world.h"
 #include "sim/environment.h"
 #include "sim/pilot.h"
@@ -59,8 +59,8 @@ Scenario default_scenario();
 
 /// Parses scenario YAML. `source` names the text in error messages (usually the file name):
 /// "manual.yaml:12: field 'pilot.mode': expected one of manual, waypoints, hover, got 'fly'".
-protocol::Result<Scenario, std::string> parse_scenario(const std::string& yaml_text,
-                                                       const std::string& source);
+base::Result<Scenario, std::string> parse_scenario(const std::string& yaml_text,
+                                                   const std::string& source);
 
 std::string to_string(PilotMode m);
 

@@ -6,6 +6,11 @@
 namespace vireo::sim {
 
 using geometry::Vec3;
+using sensor::GpsSample;
+using sensor::OnboardSample;
+using sensor::PanTiltSample;
+using sensor::StateSample;
+using sensor::TruthSample;
 
 ImuBiases::ImuBiases(const ImuBiasParams& p, std::uint64_t seed) {
   for (int i = 0; i < 6; ++i) {

@@ -7,8 +7,8 @@
 #include <cstdint>
 
 #include "geometry/frames.h"
+#include "sensor/samples.h"
 #include "sim/random.h"
-#include "sim/samples.h"
 
 namespace vireo::sim {
 
@@ -57,8 +57,8 @@ class OnboardEstimator {
   /// The estimate published at `delayed_truth.stamp_ns + latency`: `delayed_truth` is the true
   /// rigid-body state at the delayed instant, `biases` the true IMU biases; dt_s since the last
   /// call.
-  StateSample estimate(const StateSample& delayed_truth, const ImuBiases& biases,
-                       std::int64_t publish_stamp_ns, double dt_s);
+  sensor::StateSample estimate(const sensor::StateSample& delayed_truth, const ImuBiases& biases,
+                               std::int64_t publish_stamp_ns, double dt_s);
   const OnboardParams& params() const { return p_; }
 
  private:
@@ -82,7 +82,7 @@ class Gps {
  public:
   Gps() = default;
   Gps(const GpsParams& p, std::uint64_t seed);
-  GpsSample measure(const StateSample& truth, double dt_s);
+  sensor::GpsSample measure(const sensor::StateSample& truth, double dt_s);
   const GpsParams& params() const { return p_; }
 
  private:
@@ -152,7 +152,7 @@ class PanTilt {
   double pan_rad() const { return pan_.angle_rad(); }
   double tilt_rad() const { return tilt_.angle_rad(); }
   geometry::Pose body_T_camera() const { return pantilt_body_T_camera(p_, pan_rad(), tilt_rad()); }
-  PanTiltSample sample(std::int64_t stamp_ns) const;
+  sensor::PanTiltSample sample(std::int64_t stamp_ns) const;
   const PanTiltParams& params() const { return p_; }
 
  private:

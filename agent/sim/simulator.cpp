@@ -7,6 +7,11 @@ namespace vireo::sim {
 
 using geometry::Pose;
 using geometry::Vec3;
+using sensor::GpsSample;
+using sensor::OnboardSample;
+using sensor::PanTiltSample;
+using sensor::StateSample;
+using sensor::TruthSample;
 
 namespace {
 

@@ -25,9 +25,9 @@
 #include "render/omni_renderer.h"
 #include "render/pinhole_renderer.h"
 #include "render/world.h"
+#include "sensor/samples.h"
 #include "sim/environment.h"
 #include "sim/pilot.h"
-#include "sim/samples.h"
 #include "sim/scenario.h"
 #include "sim/sensors.h"
 #include "sim/targets.h"
@@ -44,7 +44,8 @@ struct CameraFrame {
   geometry::Pose world_T_camera = geometry::Pose::Identity();  ///< true pose used to render it
 };
 
-using Event = std::variant<TruthSample, OnboardSample, GpsSample, PanTiltSample, CameraFrame>;
+using Event = std::variant<sensor::TruthSample, sensor::OnboardSample, sensor::GpsSample,
+                           sensor::PanTiltSample, CameraFrame>;
 
 std::int64_t event_stamp_ns(const Event& e);
 
@@ -89,7 +90,7 @@ class Simulator {
   const VehicleState& vehicle_state() const { return state_; }
   /// The true state at any instant between the previous and the current physics step
   /// (vibration included), as the truth stream reports it.
-  StateSample truth_at(std::int64_t stamp_ns) const;
+  sensor::StateSample truth_at(std::int64_t stamp_ns) const;
   /// The true camera pose at a stamp in the same window.
   geometry::Pose world_T_camera(int camera_index, std::int64_t stamp_ns) const;
   const PanTilt& pantilt() const { return pantilt_; }
@@ -112,7 +113,7 @@ class Simulator {
   void step_physics();
   FlightCommand pilot_command(double t_s, double dt_s);
   Snapshot interpolate(std::int64_t stamp_ns) const;
-  StateSample rigid_sample(const Snapshot& s) const;
+  sensor::StateSample rigid_sample(const Snapshot& s) const;
   Event make(Stream& st);
   static std::int64_t stamp_of(double rate_hz, std::uint64_t n);
 

@@ -1,5 +1,7 @@
 #include "stereo/icp.h"
 
+#include <nanoflann.hpp>
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
@@ -95,68 +97,68 @@ RigidEstimate ransac_rigid(const Points& src, const Points& dst, const Pairs& pa
 
 // --- k-d tree ---------------------------------------------------------------------------------
 
-void KdTree::build(const Points& points) {
-  points_ = &points;
-  index_.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) index_[i] = static_cast<int>(i);
-  nodes_.clear();
-  nodes_.reserve(2 * points.size() / 4 + 2);
-  if (!points.empty()) build(0, static_cast<int>(points.size()));
-}
+namespace {
 
-int KdTree::build(int lo, int hi) {
-  constexpr int kLeaf = 8;
-  const int id = static_cast<int>(nodes_.size());
-  nodes_.push_back({lo, hi, -1, 0, -1, -1});
-  if (hi - lo <= kLeaf) return id;
-  Eigen::Vector3d mn = Eigen::Vector3d::Constant(1e300), mx = -mn;
-  for (int i = lo; i < hi; ++i) {
-    mn = mn.cwiseMin((*points_)[index_[i]]);
-    mx = mx.cwiseMax((*points_)[index_[i]]);
+/// nanoflann's view of a Points vector.
+struct PointsAdaptor {
+  const Points* points = nullptr;
+  std::size_t kdtree_get_point_count() const { return points ? points->size() : 0; }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][dim]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;  // nanoflann computes it
   }
-  int axis;
-  (mx - mn).maxCoeff(&axis);
-  const int mid = (lo + hi) / 2;
-  std::nth_element(index_.begin() + lo, index_.begin() + mid, index_.begin() + hi,
-                   [&](int a, int b) { return (*points_)[a][axis] < (*points_)[b][axis]; });
-  const double split = (*points_)[index_[mid]][axis];
-  const int l = build(lo, mid);
-  const int r = build(mid, hi);
-  nodes_[id].axis = axis;
-  nodes_[id].split = split;
-  nodes_[id].left = l;
-  nodes_[id].right = r;
-  return id;
-}
+};
 
-void KdTree::search(int id, const Eigen::Vector3d& q, int& best, double& best_d2,
-                    const std::function<bool(int)>& accept) const {
-  const Node& nd = nodes_[id];
-  if (nd.axis < 0) {
-    for (int i = nd.lo; i < nd.hi; ++i) {
-      const int k = index_[i];
-      const double d2 = ((*points_)[k] - q).squaredNorm();
-      if (d2 < best_d2 && (!accept || accept(k))) {
-        best_d2 = d2;
-        best = k;
-      }
+/// The nearest point that passes `accept`, closer than the initial bound: nanoflann prunes with
+/// worstDist(), which is the best distance so far.
+struct NearestAccepted {
+  double best_d2;
+  int best = -1;
+  const std::function<bool(int)>& accept;
+  double worstDist() const { return best_d2; }
+  bool addPoint(double d2, std::uint32_t i) {
+    if (d2 < best_d2 && (!accept || accept(static_cast<int>(i)))) {
+      best_d2 = d2;
+      best = static_cast<int>(i);
     }
-    return;
+    return true;  // keep searching
   }
-  const double diff = q[nd.axis] - nd.split;
-  const int near = diff < 0 ? nd.left : nd.right, far = diff < 0 ? nd.right : nd.left;
-  search(near, q, best, best_d2, accept);
-  if (diff * diff < best_d2) search(far, q, best, best_d2, accept);
+  bool full() const { return true; }
+};
+
+}  // namespace
+
+struct KdTree::Index {
+  using Tree =
+      nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                          PointsAdaptor, 3, std::uint32_t>;
+  PointsAdaptor adaptor;
+  // Leaves of 8 points, as the tree this replaced; the index is built in the constructor.
+  Tree tree{3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(8)};
+  explicit Index(const Points& points) : adaptor{&points} {}
+};
+
+KdTree::KdTree() = default;
+KdTree::~KdTree() = default;
+KdTree::KdTree(KdTree&&) noexcept = default;
+KdTree& KdTree::operator=(KdTree&&) noexcept = default;
+
+void KdTree::build(const Points& points) {
+  index_ = std::make_unique<Index>(points);
+}
+
+std::size_t KdTree::size() const {
+  return index_ ? index_->adaptor.kdtree_get_point_count() : 0;
 }
 
 int KdTree::nearest(const Eigen::Vector3d& q, double max_dist, double* dist2,
                     const std::function<bool(int)>& accept) const {
-  if (nodes_.empty()) return -1;
-  int best = -1;
-  double best_d2 = max_dist * max_dist;
-  search(0, q, best, best_d2, accept);
-  if (dist2 && best >= 0) *dist2 = best_d2;
-  return best;
+  if (size() == 0) return -1;
+  NearestAccepted result{max_dist * max_dist, -1, accept};
+  index_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
+  if (dist2 && result.best >= 0) *dist2 = result.best_d2;
+  return result.best;
 }
 
 // --- ICP --------------------------------------------------------------------------------------

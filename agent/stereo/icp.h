@@ -1,7 +1,7 @@
 /// @file
 /// Rigid alignment of 3D point sets: the least-squares rigid fit by SVD (Arun/Horn through
-/// Eigen::umeyama, no scale), a RANSAC wrapper for matched pairs with outliers, a small static
-/// k-d tree for closest points, and ICP (closest points -> rigid fit -> repeat until the update
+/// Eigen::umeyama, no scale), a RANSAC wrapper for matched pairs with outliers, a k-d tree for
+/// closest points (nanoflann), and ICP (closest points -> rigid fit -> repeat until the update
 /// is small). All poses are `dst_T_src`: dst ~ dst_T_src * src.
 #pragma once
 
@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -41,29 +42,25 @@ struct RigidEstimate {
 RigidEstimate ransac_rigid(const Points& src, const Points& dst, const Pairs& pairs,
                            const RansacRigidConfig& config, std::vector<unsigned char>& inlier);
 
-/// A static 3D k-d tree over a point set (which must outlive it and not change).
+/// A static 3D k-d tree over a point set (which must outlive it and not change): nanoflann's
+/// KDTreeSingleIndexAdaptor, searched for the nearest point that passes a filter.
 class KdTree {
  public:
+  KdTree();
+  ~KdTree();
+  KdTree(KdTree&&) noexcept;
+  KdTree& operator=(KdTree&&) noexcept;
+
   void build(const Points& points);
   /// Index of the nearest point within `max_dist` of `q` (and its squared distance), or -1.
   /// With `accept`, only points for which accept(index) is true are considered.
   int nearest(const Eigen::Vector3d& q, double max_dist, double* dist2 = nullptr,
               const std::function<bool(int)>& accept = {}) const;
-  std::size_t size() const { return index_.size(); }
+  std::size_t size() const;
 
  private:
-  struct Node {
-    int lo, hi;  ///< index_[lo, hi) below this node
-    int axis;    ///< -1 for a leaf
-    double split;
-    int left, right;  ///< child nodes
-  };
-  int build(int lo, int hi);
-  void search(int node, const Eigen::Vector3d& q, int& best, double& best_d2,
-              const std::function<bool(int)>& accept) const;
-  const Points* points_ = nullptr;
-  std::vector<int> index_;
-  std::vector<Node> nodes_;
+  struct Index;  // nanoflann stays out of this header
+  std::unique_ptr<Index> index_;
 };
 
 struct IcpConfig {

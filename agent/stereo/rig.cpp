@@ -11,10 +11,10 @@ namespace vireo::stereo {
 
 namespace {
 
-std::string check_camera(const io::CameraInfo& c, const char* side) {
+std::string check_camera(const sensor::CameraInfo& c, const char* side) {
   std::ostringstream e;
   e << "stereo: " << side << " camera '" << c.name << "' ";
-  if (c.model != io::CameraInfo::Model::pinhole) return e.str() + "camera_model is not pinhole";
+  if (c.model != sensor::CameraInfo::Model::pinhole) return e.str() + "camera_model is not pinhole";
   if (c.intrinsics.size() != 4) return e.str() + "intrinsics: need [fu, fv, cu, cv]";
   if (!(c.intrinsics[0] > 0 && c.intrinsics[1] > 0)) return e.str() + "intrinsics: fu, fv <= 0";
   if (c.width <= 0 || c.height <= 0) return e.str() + "resolution: not set";
@@ -39,8 +39,8 @@ bool same_intrinsics(const camera::PinholeCamera& a, const camera::PinholeCamera
 
 }  // namespace
 
-protocol::Result<StereoRig, std::string> make_rig(const io::CameraInfo& left,
-                                                  const io::CameraInfo& right) {
+base::Result<StereoRig, std::string> make_rig(const sensor::CameraInfo& left,
+                                              const sensor::CameraInfo& right) {
   if (auto e = check_camera(left, "left"); !e.empty()) return e;
   if (auto e = check_camera(right, "right"); !e.empty()) return e;
   if (left.width != right.width || left.height != right.height) {

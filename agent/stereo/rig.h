@@ -1,6 +1,6 @@
 /// @file
 /// The calibrated down-looking stereo pair: two pinhole cameras, the baseline and where the rig
-/// sits on the body. Built from the two cameras' sensor.yaml (io::CameraInfo). When the pair is
+/// sits on the body. Built from the two cameras' sensor.yaml (sensor::CameraInfo). When the pair is
 /// not already rectified (different intrinsics, distortion, or rotated axes) the rig carries
 /// OpenCV rectification maps (cv::stereoRectify + cv::initUndistortRectifyMap) and `rectify`
 /// applies them; the simulator's pair is rectified and costs a grey conversion only.
@@ -13,10 +13,10 @@
 
 #include <string>
 
+#include "base/result.h"
 #include "camera/pinhole.h"
 #include "geometry/frames.h"
-#include "io/frame_source.h"
-#include "protocol/result.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::stereo {
 
@@ -40,7 +40,7 @@ struct StereoRig {
 /// The rig from two pinhole sensor.yaml calibrations. Errors name the field: "stereo: cam_right
 /// resolution 640x480 differs from cam_left 320x240", "stereo: baseline (|T_BS translation
 /// difference|) is 0 m, need > 1 mm".
-protocol::Result<StereoRig, std::string> make_rig(const io::CameraInfo& left,
-                                                  const io::CameraInfo& right);
+base::Result<StereoRig, std::string> make_rig(const sensor::CameraInfo& left,
+                                              const sensor::CameraInfo& right);
 
 }  // namespace vireo::stereo

@@ -2,8 +2,8 @@
 
 namespace vireo::gslink {
 
-protocol::Result<LinkTarget, QString> resolve_target(const QString& agent_text,
-                                                     const QString& key_file) {
+base::Result<LinkTarget, QString> resolve_target(const QString& agent_text,
+                                                 const QString& key_file) {
   const QString agent_trimmed = agent_text.trimmed();
   if (agent_trimmed.isEmpty()) return QStringLiteral("no agent address given (HOST:PORT)");
   auto agent = transport::parse_endpoint(agent_trimmed.toStdString());

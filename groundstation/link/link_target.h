@@ -4,8 +4,8 @@
 
 #include <QString>
 
+#include "base/result.h"
 #include "protocol/auth.h"
-#include "protocol/result.h"
 #include "transport/transport.h"
 
 namespace vireo::gslink {
@@ -21,8 +21,8 @@ struct LinkTarget {
 /// Parses `agent_text` (transport::parse_endpoint; resolves names, so it may block briefly) and
 /// loads `key_file` (protocol::load_key_file). On failure returns the text of whichever failed
 /// first, as those functions word it, ready to show to the user.
-protocol::Result<LinkTarget, QString> resolve_target(const QString& agent_text,
-                                                     const QString& key_file);
+base::Result<LinkTarget, QString> resolve_target(const QString& agent_text,
+                                                 const QString& key_file);
 
 /// "HOST:PORT" of an endpoint ("[::1]:PORT" for IPv6).
 QString endpoint_text(const transport::Endpoint& e);

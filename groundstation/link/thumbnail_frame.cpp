@@ -4,8 +4,7 @@
 
 namespace vireo::gslink {
 
-protocol::Result<ThumbnailFrame, QString> decode_thumbnail_frame(
-    std::span<const std::uint8_t> bytes) {
+base::Result<ThumbnailFrame, QString> decode_thumbnail_frame(std::span<const std::uint8_t> bytes) {
   auto thumbnail = protocol::decode_thumbnail(bytes);
   if (!thumbnail) return QString::fromStdString(thumbnail.error());
   ThumbnailFrame frame;

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <span>
 
-#include "protocol/result.h"
+#include "base/result.h"
 #include "protocol/schema.h"
 
 namespace vireo::gslink {
@@ -25,7 +25,6 @@ struct ThumbnailFrame {
 /// The thumbnail in a thumbnail_jpeg transfer, decoded (protocol::decode_thumbnail, then the
 /// JPEG), or why not: the header's reason, "thumbnail: the JPEG does not decode", or a JPEG
 /// whose size differs from the header's. Safe on any thread.
-protocol::Result<ThumbnailFrame, QString> decode_thumbnail_frame(
-    std::span<const std::uint8_t> bytes);
+base::Result<ThumbnailFrame, QString> decode_thumbnail_frame(std::span<const std::uint8_t> bytes);
 
 }  // namespace vireo::gslink

@@ -5,8 +5,8 @@
 
 namespace vireo::gstracking {
 
-protocol::Result<protocol::SelectTemplate, QString> make_selection(
-    const protocol::ThumbnailInfo& info, const QRectF& box_px) {
+base::Result<protocol::SelectTemplate, QString> make_selection(const protocol::ThumbnailInfo& info,
+                                                               const QRectF& box_px) {
   const QRectF r = box_px.normalized();
   const auto clamp_round = [](double v, double hi) { return std::round(std::clamp(v, 0.0, hi)); };
   const double full_w = info.full_width, full_h = info.full_height;

@@ -6,7 +6,7 @@
 #include <QRectF>
 #include <QString>
 
-#include "protocol/result.h"
+#include "base/result.h"
 #include "protocol/schema.h"
 
 namespace vireo::gstracking {
@@ -21,7 +21,7 @@ inline constexpr int kMinBoxPx = 8;
 /// [0, full_width] x [0, full_height] and its corners rounded to whole pixels (so the box covers
 /// pixels x .. x+w-1, the tracker's convention). Returns the body naming `info`'s camera, frame
 /// and stamp, or why not: "box 5x3 px is too small, need at least 8x8".
-protocol::Result<protocol::SelectTemplate, QString> make_selection(
-    const protocol::ThumbnailInfo& info, const QRectF& box_px);
+base::Result<protocol::SelectTemplate, QString> make_selection(const protocol::ThumbnailInfo& info,
+                                                               const QRectF& box_px);
 
 }  // namespace vireo::gstracking

@@ -5,5 +5,5 @@ find_package(ZLIB REQUIRED)
 vireo_library(flightlog
   SOURCES bytes.cpp chunk.cpp indexed_reader.cpp parse.cpp serialize.cpp stream_reader.cpp writer.cpp
           walk.cpp
-  DEPS vireo::protocol
+  DEPS vireo::base
   PRIVATE_DEPS PkgConfig::ZSTD ZLIB::ZLIB)

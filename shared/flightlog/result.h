@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::flightlog {
 
@@ -13,8 +13,8 @@ struct Error {
   std::string message;
 };
 
-/// The project's Result (protocol/result.h) with the flight log's Error.
+/// The project's Result (base/result.h) with the flight log's Error.
 template <class T>
-using Result = protocol::Result<T, Error>;
+using Result = base::Result<T, Error>;
 
 }  // namespace vireo::flightlog

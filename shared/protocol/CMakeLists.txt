@@ -1,4 +1,5 @@
 vireo_library(protocol
   SOURCES auth.cpp chunking.cpp codec.cpp commands.cpp frame.cpp replay.cpp stats.cpp
           thumbnail.cpp
+  DEPS vireo::base
   PRIVATE_DEPS OpenSSL::Crypto)

@@ -35,7 +35,7 @@ std::string to_hex(const Key& key) {
 
 }  // namespace
 
-Result<Key, std::string> parse_key_hex(std::string_view text) {
+base::Result<Key, std::string> parse_key_hex(std::string_view text) {
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
     text.remove_prefix(1);
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
@@ -56,7 +56,7 @@ Result<Key, std::string> parse_key_hex(std::string_view text) {
   return key;
 }
 
-Result<Key, std::string> load_key_file(const std::filesystem::path& path) {
+base::Result<Key, std::string> load_key_file(const std::filesystem::path& path) {
   const std::string name = "key file " + path.string();
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return name + ": " + std::strerror(errno);
@@ -96,7 +96,7 @@ Result<Key, std::string> load_key_file(const std::filesystem::path& path) {
   return key;
 }
 
-Result<Key, std::string> generate_key_file(const std::filesystem::path& path) {
+base::Result<Key, std::string> generate_key_file(const std::filesystem::path& path) {
   const std::string name = "key file " + path.string();
   Key key{};
   if (RAND_bytes(key.data(), static_cast<int>(key.size())) != 1) {

@@ -10,7 +10,7 @@
 #include <span>
 #include <string>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::protocol {
 
@@ -21,11 +21,11 @@ using Tag = std::array<std::uint8_t, kTagBytes>;
 
 /// Reads a key file. Errors name the file and what is wrong (missing, unreadable, permissions,
 /// length, non-hex character).
-Result<Key, std::string> load_key_file(const std::filesystem::path& path);
+base::Result<Key, std::string> load_key_file(const std::filesystem::path& path);
 /// Writes a fresh random key with mode 0600; refuses to overwrite an existing file.
-Result<Key, std::string> generate_key_file(const std::filesystem::path& path);
+base::Result<Key, std::string> generate_key_file(const std::filesystem::path& path);
 /// Parses 64 hex characters (surrounding whitespace allowed).
-Result<Key, std::string> parse_key_hex(std::string_view text);
+base::Result<Key, std::string> parse_key_hex(std::string_view text);
 
 /// HMAC-SHA256 with the key's inner and outer pads hashed once at construction.
 /// Not thread-safe: give each thread its own (copying is cheap).

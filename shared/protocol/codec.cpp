@@ -107,15 +107,15 @@ std::vector<std::uint8_t> encode_payload(const Message& m) {
 
 namespace {
 template <class T>
-Result<Message, DropReason> decode_as(std::span<const std::uint8_t> payload) {
+base::Result<Message, DropReason> decode_as(std::span<const std::uint8_t> payload) {
   auto r = decode_struct<T>(payload);
   if (!r) return r.error();
   return Message{std::move(r.value())};
 }
 }  // namespace
 
-Result<Message, DropReason> decode_payload(MessageType type,
-                                           std::span<const std::uint8_t> payload) {
+base::Result<Message, DropReason> decode_payload(MessageType type,
+                                                 std::span<const std::uint8_t> payload) {
   switch (type) {
     case MessageType::heartbeat:
       return decode_as<Heartbeat>(payload);

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "protocol/result.h"
+#include "base/result.h"
 #include "protocol/schema.h"
 
 namespace vireo::protocol {
@@ -36,13 +36,14 @@ void encode_payload(const Message& m, std::vector<std::uint8_t>& out);
 std::vector<std::uint8_t> encode_payload(const Message& m);
 
 /// Decodes a payload of the given type; fails with unknown_type or malformed_payload.
-Result<Message, DropReason> decode_payload(MessageType type, std::span<const std::uint8_t> payload);
+base::Result<Message, DropReason> decode_payload(MessageType type,
+                                                 std::span<const std::uint8_t> payload);
 
 /// Encodes/decodes any visitable struct on its own (command bodies).
 template <class T>
 std::vector<std::uint8_t> encode_struct(const T& value);
 template <class T>
-Result<T, DropReason> decode_struct(std::span<const std::uint8_t> bytes);
+base::Result<T, DropReason> decode_struct(std::span<const std::uint8_t> bytes);
 
 }  // namespace vireo::protocol
 
@@ -61,7 +62,7 @@ std::vector<std::uint8_t> encode_struct(const T& value) {
 }
 
 template <class T>
-Result<T, DropReason> decode_struct(std::span<const std::uint8_t> bytes) {
+base::Result<T, DropReason> decode_struct(std::span<const std::uint8_t> bytes) {
   T value{};
   Reader r(bytes);
   r.get(value);

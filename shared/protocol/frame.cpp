@@ -44,7 +44,7 @@ void seal(const Header& h, std::span<const std::uint8_t> payload, const Authenti
   std::memcpy(p + body, t.data(), t.size());
 }
 
-Result<Opened, DropReason> open(std::span<const std::uint8_t> d, const Authenticator& auth) {
+base::Result<Opened, DropReason> open(std::span<const std::uint8_t> d, const Authenticator& auth) {
   if (d.size() > kMaxDatagramBytes) return DropReason::too_large;
   if (d.size() < kHeaderBytes + kTagBytes) return DropReason::too_short;
   const std::uint8_t* p = d.data();

@@ -50,7 +50,8 @@ struct Opened {
 };
 
 /// Checks size, magic, version, length and tag, in that order. The payload is not decoded.
-Result<Opened, DropReason> open(std::span<const std::uint8_t> datagram, const Authenticator& auth);
+base::Result<Opened, DropReason> open(std::span<const std::uint8_t> datagram,
+                                      const Authenticator& auth);
 
 /// Encodes a message and seals it; the header's type is taken from the message.
 void seal_message(Header h, const Message& m, const Authenticator& auth,

@@ -14,7 +14,7 @@ std::vector<std::uint8_t> encode_thumbnail(ThumbnailInfo info, std::span<const s
   return out;
 }
 
-Result<Thumbnail, std::string> decode_thumbnail(std::span<const std::uint8_t> bytes) {
+base::Result<Thumbnail, std::string> decode_thumbnail(std::span<const std::uint8_t> bytes) {
   Thumbnail t;
   Reader r(bytes);
   r.get(t.info);

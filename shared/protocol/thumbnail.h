@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/result.h"
+#include "base/result.h"
 #include "protocol/schema.h"
 
 namespace vireo::protocol {
@@ -25,6 +25,6 @@ std::vector<std::uint8_t> encode_thumbnail(ThumbnailInfo info, std::span<const s
 
 /// The thumbnail in a transfer, or why it is not one ("thumbnail: jpeg_bytes 5000 but 4000
 /// follow").
-Result<Thumbnail, std::string> decode_thumbnail(std::span<const std::uint8_t> bytes);
+base::Result<Thumbnail, std::string> decode_thumbnail(std::span<const std::uint8_t> bytes);
 
 }  // namespace vireo::protocol

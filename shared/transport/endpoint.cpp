@@ -7,7 +7,7 @@
 
 namespace vireo::transport {
 
-protocol::Result<Endpoint, std::string> parse_endpoint(const std::string& text) {
+base::Result<Endpoint, std::string> parse_endpoint(const std::string& text) {
   const auto colon = text.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {
     return "address '" + text + "': expected HOST:PORT";

@@ -13,7 +13,7 @@
 #include <span>
 #include <string>
 
-#include "protocol/result.h"
+#include "base/result.h"
 
 namespace vireo::transport {
 
@@ -42,7 +42,7 @@ class Transport {
 };
 
 /// Parses "HOST:PORT" (HOST a name or IPv4/IPv6 literal, "[::1]:PORT" for IPv6). Resolves names.
-protocol::Result<Endpoint, std::string> parse_endpoint(const std::string& text);
+base::Result<Endpoint, std::string> parse_endpoint(const std::string& text);
 
 /// UDP socket bound to `local` (port 0 = any free port).
 std::unique_ptr<Transport> make_udp(boost::asio::io_context& io, const Endpoint& local);

@@ -27,7 +27,7 @@ TEST(SparseStereoThroughTheAgent, LowAltitudeOverSparseTextureMeetsTheBars) {
   ASSERT_TRUE(rows) << rows.error();
   auto data = io::DatasetReader::open(dir / "dataset");
   ASSERT_TRUE(data) << data.error();
-  std::vector<sim::StateSample> truth;
+  std::vector<sensor::StateSample> truth;
   for (const auto& t : data->truth()) truth.push_back(t);
   ASSERT_FALSE(truth.empty());
 

@@ -23,21 +23,21 @@ TEST(RunGuarded, ReturnsWhatEscaped) {
 }
 
 // Two truth samples, then next() throws (or, with `throw_at` past them, ends).
-class ThrowingSource : public io::FrameSource {
+class ThrowingSource : public sensor::FrameSource {
  public:
   explicit ThrowingSource(int throw_at) : throw_at_(throw_at) {}
-  const std::vector<io::CameraInfo>& cameras() const override { return cameras_; }
-  std::optional<io::Event> next() override {
+  const std::vector<sensor::CameraInfo>& cameras() const override { return cameras_; }
+  std::optional<sensor::Event> next() override {
     if (n_ == throw_at_) throw std::runtime_error("dataset reader: out of memory");
     if (n_ == 2) return std::nullopt;
-    io::TruthSample s;
+    sensor::TruthSample s;
     s.stamp_ns = 1000 * ++n_;
     return s;
   }
   std::string description() const override { return "throwing"; }
 
  private:
-  std::vector<io::CameraInfo> cameras_;
+  std::vector<sensor::CameraInfo> cameras_;
   int throw_at_;
   int n_ = 0;
 };
@@ -56,8 +56,8 @@ PumpRun pump(int throw_at, bool consumer_throws) {
   PumpConfig config;
   config.realtime = false;
   SourcePump p(
-      [throw_at]() -> protocol::Result<std::unique_ptr<io::FrameSource>, std::string> {
-        return std::unique_ptr<io::FrameSource>(std::make_unique<ThrowingSource>(throw_at));
+      [throw_at]() -> base::Result<std::unique_ptr<sensor::FrameSource>, std::string> {
+        return std::unique_ptr<sensor::FrameSource>(std::make_unique<ThrowingSource>(throw_at));
       },
       config,
       [&](const std::string& line) {
@@ -68,7 +68,7 @@ PumpRun pump(int throw_at, bool consumer_throws) {
         r.finished = code;
         done = true;
       });
-  p.on_event = [&](const io::Event&) {
+  p.on_event = [&](const sensor::Event&) {
     ++r.events;
     if (consumer_throws) throw std::out_of_range("vector::at");
   };

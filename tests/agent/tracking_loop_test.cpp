@@ -17,14 +17,15 @@
 #include "runtime/servo_geometry.h"
 #include "runtime/tracking_loop.h"
 #include "sim/scenario.h"
+#include "sim/source.h"
 
 namespace vireo::runtime {
 namespace {
 
 constexpr std::int64_t kPeriodNs = 33'333'333;  // 30 Hz
 
-io::CameraInfo track_camera() {
-  io::CameraInfo c;
+sensor::CameraInfo track_camera() {
+  sensor::CameraInfo c;
   c.name = "cam_track";
   c.width = 640;
   c.height = 480;
@@ -60,7 +61,7 @@ struct LoopUnderTest {
 };
 
 // What the loop commands, recorded.
-class RecordingActuators : public io::Actuators {
+class RecordingActuators : public sensor::Actuators {
  public:
   void command_pantilt(double pan_cmd, double tilt_cmd) override {
     std::lock_guard lock(mutex_);
@@ -78,8 +79,8 @@ class RecordingActuators : public io::Actuators {
   std::mutex mutex_;
 };
 
-LoopUnderTest start(const io::CameraInfo& camera = track_camera(),
-                    io::Actuators* actuators = nullptr, bool heading_control = false) {
+LoopUnderTest start(const sensor::CameraInfo& camera = track_camera(),
+                    sensor::Actuators* actuators = nullptr, bool heading_control = false) {
   LoopUnderTest r;
   auto c = load_controllers(VIREO_CONTROLLERS_DIR);
   EXPECT_TRUE(c.ok()) << c.error();
@@ -107,7 +108,7 @@ void feed(TrackingLoop& loop, std::uint64_t missing, std::uint64_t first = 0,
   }
   for (std::uint64_t k = first; k < first + count; ++k) {
     if (k == missing) continue;
-    io::Frame f;
+    sensor::Frame f;
     f.camera = "cam_track";
     f.stamp_ns = static_cast<std::int64_t>(k) * kPeriodNs;
     f.sequence = k;
@@ -118,12 +119,12 @@ void feed(TrackingLoop& loop, std::uint64_t missing, std::uint64_t first = 0,
 
 // A platform that is not the simulator's: 800x600, fu 500, fv 520, pan -60..+120°, tilt
 // -45..+45°.
-io::CameraInfo other_platform_camera() {
-  io::CameraInfo c = track_camera();
+sensor::CameraInfo other_platform_camera() {
+  sensor::CameraInfo c = track_camera();
   c.width = 800;
   c.height = 600;
   c.intrinsics = {500, 520, 400, 300};
-  io::PanTiltMount m;
+  sensor::PanTiltMount m;
   m.pan_min_rad = -M_PI / 3;
   m.pan_max_rad = 2 * M_PI / 3;
   m.tilt_min_rad = -M_PI / 4;
@@ -190,11 +191,11 @@ TEST(ServoGeometry, EveryFieldComesFromTheCamerasCalibration) {
 // ServoConfig's defaults (for tests) stand for.
 TEST(ServoGeometry, TheSimulatorsCameraGivesTheReferencePlatform) {
   const sim::Scenario sc = sim::default_scenario();
-  const io::CameraInfo* track = nullptr;
-  std::vector<io::CameraInfo> cams;
+  const sensor::CameraInfo* track = nullptr;
+  std::vector<sensor::CameraInfo> cams;
   for (const sim::CameraSpec& spec : sc.cameras)
-    cams.push_back(io::camera_info(spec, sc.pantilt, {}));
-  for (const io::CameraInfo& cam : cams) {
+    cams.push_back(sim::camera_info(spec, sc.pantilt, {}));
+  for (const sensor::CameraInfo& cam : cams) {
     if (cam.name == "cam_track") track = &cam;
   }
   ASSERT_NE(track, nullptr);
@@ -217,13 +218,13 @@ TEST(ServoGeometry, ACameraThatCannotBeServoedSaysWhy) {
   EXPECT_EQ(none.error(),
             "cam_track: no pantilt: block in its sensor.yaml (pan_range_rad, tilt_range_rad; "
             "docs/datasets.md), so no platform to servo");
-  io::CameraInfo omni = other_platform_camera();
-  omni.model = io::CameraInfo::Model::omni;
+  sensor::CameraInfo omni = other_platform_camera();
+  omni.model = sensor::CameraInfo::Model::omni;
   omni.intrinsics = {0.99, 150, -150, 320, 240};
   ASSERT_FALSE(servo_config(omni).ok());
   EXPECT_EQ(servo_config(omni).error(),
             "cam_track: servoing needs a pinhole camera's focal lengths (fu, fv)");
-  io::CameraInfo flat = other_platform_camera();
+  sensor::CameraInfo flat = other_platform_camera();
   flat.pantilt->tilt_max_rad = flat.pantilt->tilt_min_rad;
   ASSERT_FALSE(servo_config(flat).ok());
   EXPECT_EQ(servo_config(flat).error(),

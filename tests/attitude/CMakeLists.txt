@@ -6,7 +6,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(vireo_attitude_test_support STATIC flight.cpp conditions.cpp synthetic.cpp)
 target_include_directories(vireo_attitude_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vireo_attitude_test_support
-  PUBLIC vireo::attitude vireo::io PRIVATE vireo_options)
+  PUBLIC vireo::attitude vireo::io vireo::sim PRIVATE vireo_options)
 
 vireo_test(vireo-test-attitude
   SOURCES horizon_fit_test.cpp compass_test.cpp skyline_test.cpp flight_test.cpp

@@ -5,13 +5,14 @@
 #include <cstdio>
 
 #include "io/sources.h"
+#include "sim/source.h"
 
 namespace vireo::attitude::test {
 
 Figures run_flight(const Condition& c, const std::string& scenario_dir, const SkylineConfig& sky,
                    const CompassConfig& compass_cfg) {
   Figures fig;
-  auto s = io::load_scenario("manual", scenario_dir);
+  auto s = sim::load_scenario("manual", scenario_dir);
   if (!s.ok()) {
     fig.reasons.push_back("scenario: " + s.error());
     return fig;
@@ -31,8 +32,8 @@ Figures run_flight(const Condition& c, const std::string& scenario_dir, const Sk
   sim::SimulatorOptions o;
   o.seed = c.seed;
   o.duration_s = c.duration_s;
-  io::SimulatorSource src(*s, o);
-  const io::CameraInfo& info = src.cameras().at(0);
+  sim::SimulatorSource src(*s, o);
+  const sensor::CameraInfo& info = src.cameras().at(0);
   const camera::OmniCamera cam = info.omni();
   const SkylineAttitude skyline(cam, info.body_T_sensor, info.mask, sky);
   CompassConfig cc = compass_cfg;
@@ -44,9 +45,9 @@ Figures run_flight(const Condition& c, const std::string& scenario_dir, const Sk
   double se_r = 0, se_p = 0, se_y = 0, b_r = 0, b_p = 0, b_y = 0;
   cv::Mat img;
   while (auto e = src.next()) {
-    const auto* f = std::get_if<io::Frame>(&*e);
+    const auto* f = std::get_if<sensor::Frame>(&*e);
     if (!f) continue;
-    const sim::StateSample truth = src.simulator().truth_at(f->stamp_ns);
+    const sensor::StateSample truth = src.simulator().truth_at(f->stamp_ns);
     const geometry::EulerZyx te =
         geometry::euler_from_rotation(truth.world_q_body.toRotationMatrix());
     FrameRecord r;

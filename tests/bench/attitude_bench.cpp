@@ -17,19 +17,20 @@
 #include "attitude/compass.h"
 #include "attitude/skyline.h"
 #include "io/sources.h"
+#include "sim/source.h"
 
 namespace vireo::attitude {
 namespace {
 
 struct Frames {
-  io::CameraInfo info;
+  sensor::CameraInfo info;
   std::vector<cv::Mat> images;  ///< frames with roll, pitch and yaw moving
 };
 
 const Frames& frames() {
   static const Frames f = [] {
     Frames out;
-    auto s = io::load_scenario("manual", VIREO_SCENARIO_DIR);
+    auto s = sim::load_scenario("manual", VIREO_SCENARIO_DIR);
     if (!s.ok()) {
       std::fprintf(stderr, "%s\n", s.error().c_str());
       std::exit(1);
@@ -37,11 +38,11 @@ const Frames& frames() {
     for (auto& c : s->cameras) c.enabled = c.name == "cam_omni";
     sim::SimulatorOptions o;
     o.duration_s = 4;
-    io::SimulatorSource src(*s, o);
+    sim::SimulatorSource src(*s, o);
     out.info = src.cameras().at(0);
     int n = 0;
     while (auto e = src.next()) {
-      if (const auto* fr = std::get_if<io::Frame>(&*e)) {
+      if (const auto* fr = std::get_if<sensor::Frame>(&*e)) {
         if (n++ % 6 == 0) out.images.push_back(fr->image.clone());
       }
     }

@@ -10,6 +10,7 @@
 
 #include "io/sources.h"
 #include "sim/simulator.h"
+#include "sim/source.h"
 #include "stereo/odometry.h"
 #include "stereo/survey.h"
 
@@ -30,7 +31,7 @@ struct Flight {
 const Flight& flight() {
   static const Flight f = [] {
     Flight out;
-    auto s = io::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
+    auto s = sim::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
     if (!s.ok()) return out;
     sim::SimulatorOptions o;
     o.duration_s = 12 + 100 / 15.0;
@@ -41,8 +42,8 @@ const Flight& flight() {
       if (cams[i].name == "cam_left") li = static_cast<int>(i);
       if (cams[i].name == "cam_right") ri = static_cast<int>(i);
     }
-    auto rig = make_rig(io::camera_info(cams[li], s->pantilt, {}),
-                        io::camera_info(cams[ri], s->pantilt, {}));
+    auto rig = make_rig(sim::camera_info(cams[li], s->pantilt, {}),
+                        sim::camera_info(cams[ri], s->pantilt, {}));
     if (!rig.ok()) return out;
     out.rig = *rig;
     cv::Mat left;

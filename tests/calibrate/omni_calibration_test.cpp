@@ -158,8 +158,8 @@ TEST(OmniCalibration, SensorYamlReadsBackAsTheSameModel) {
   const std::string text = sensor_yaml_text(omni_camera_info(m, extras));
   auto parsed = io::parse_sensor_yaml(text, "sensor.yaml");
   ASSERT_TRUE(parsed.ok()) << parsed.error() << "\n" << text;
-  const io::CameraInfo& info = parsed->camera;
-  EXPECT_EQ(info.model, io::CameraInfo::Model::omni);
+  const sensor::CameraInfo& info = parsed->camera;
+  EXPECT_EQ(info.model, sensor::CameraInfo::Model::omni);
   EXPECT_EQ(info.rate_hz, 15);
   EXPECT_TRUE(info.body_T_sensor.isApprox(extras.body_T_sensor, 1e-15));
   const camera::OmniCamera r = info.omni();

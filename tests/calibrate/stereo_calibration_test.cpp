@@ -19,7 +19,7 @@ const Board kBoard{8, 6, 0.04};
 constexpr double kBaselineM = 0.10;
 
 struct Pair {
-  camera::PinholeCamera truth = sim::pinhole_from_fov(320, 240, geometry::rad(60));
+  camera::PinholeCamera truth = camera::pinhole_from_fov(320, 240, geometry::rad(60));
   std::vector<StereoView> views;
   int missed = 0;
   Pair() {
@@ -77,7 +77,7 @@ TEST(StereoCalibration, RecoversBaselineAndFocalLengths) {
 
 TEST(StereoCalibration, FilesReadBackToTheSameRig) {
   StereoCalibration c;  // calibrate_stereo's output, with every field set
-  c.left = c.right = sim::pinhole_from_fov(320, 240, geometry::rad(60));
+  c.left = c.right = camera::pinhole_from_fov(320, 240, geometry::rad(60));
   c.right.fu += 1.25;
   c.right.k1 = -0.0123;
   c.right.p2 = 1e-4;

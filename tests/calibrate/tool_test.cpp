@@ -223,7 +223,7 @@ TEST(CalibrateTool, StereoWritesBothFilesAndRejectsIncompletePairs) {
   auto pr = io::parse_sensor_yaml(read(out + "/cam_right/sensor.yaml"), "right");
   ASSERT_TRUE(pl.ok()) << pl.error();
   ASSERT_TRUE(pr.ok()) << pr.error();
-  EXPECT_EQ(pl->camera.model, io::CameraInfo::Model::pinhole);
+  EXPECT_EQ(pl->camera.model, sensor::CameraInfo::Model::pinhole);
   EXPECT_TRUE(pl->camera.body_T_sensor.isApprox(geometry::Pose::Identity()));
   const geometry::Vec3 b = pr->camera.body_T_sensor.translation();
   EXPECT_NEAR(b.x(), 0.1, 0.002);

@@ -10,12 +10,13 @@
 
 #include "closed_loop/harness.h"
 #include "io/sources.h"
+#include "sim/source.h"
 
 namespace vireo::closed_loop {
 namespace {
 
 sim::Scenario scenario(const std::string& name) {
-  auto s = io::load_scenario(name, VIREO_SCENARIO_DIR);
+  auto s = sim::load_scenario(name, VIREO_SCENARIO_DIR);
   EXPECT_TRUE(s.ok()) << s.error();
   return s.ok() ? *s : sim::default_scenario();
 }

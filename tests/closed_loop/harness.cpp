@@ -15,6 +15,7 @@
 #include "io/sources.h"
 #include "runtime/servo_geometry.h"
 #include "sim/simulator.h"
+#include "sim/source.h"
 
 namespace vireo::closed_loop {
 namespace {
@@ -243,7 +244,7 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
     // The platform's geometry from the camera as the simulator source describes it, as the
     // agent's tracking loop takes it.
     const auto geometry = runtime::servo_config(
-        io::camera_info(sc.cameras[static_cast<std::size_t>(track)], sc.pantilt, cv::Mat()));
+        sim::camera_info(sc.cameras[static_cast<std::size_t>(track)], sc.pantilt, cv::Mat()));
     if (!geometry) return "rejected: " + geometry.error();
     control::ServoConfig cfg = *geometry;
     cfg.heading_enabled = config.heading_enabled;
@@ -252,11 +253,11 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
   };
 
   while (auto e = sim.next()) {
-    if (const auto* o = std::get_if<sim::OnboardSample>(&*e)) {
+    if (const auto* o = std::get_if<sensor::OnboardSample>(&*e)) {
       onboard_yaw_rad = geometry::euler_from_rotation(o->world_q_body.toRotationMatrix()).yaw_rad;
       continue;
     }
-    if (const auto* p = std::get_if<sim::PanTiltSample>(&*e)) {
+    if (const auto* p = std::get_if<sensor::PanTiltSample>(&*e)) {
       pantilt_cmd[0] = p->pan_cmd;
       pantilt_cmd[1] = p->tilt_cmd;
       pantilt_rad[0] = p->pan_rad;

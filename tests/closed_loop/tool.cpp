@@ -12,6 +12,7 @@
 #include "closed_loop/harness.h"
 #include "io/png.h"
 #include "io/sources.h"
+#include "sim/source.h"
 
 int main(int argc, char** argv) {
   using namespace vireo;
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
     std::cerr << "vireo-closed-loop: which scenario? (" << VIREO_SCENARIO_DIR << ")\n";
     return 2;
   }
-  const auto s = io::load_scenario(scenario, VIREO_SCENARIO_DIR);
+  const auto s = sim::load_scenario(scenario, VIREO_SCENARIO_DIR);
   if (!s.ok()) {
     std::cerr << "vireo-closed-loop: " << s.error() << "\n";
     return 1;

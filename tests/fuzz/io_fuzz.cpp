@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
   fs::remove_all(dir);
   const fs::path mav = dir / "mav0";
   fs::create_directories(mav / "cam0" / "data");
-  io::CameraInfo cam;
+  sensor::CameraInfo cam;
   cam.name = "cam0";
   cam.width = 8;
   cam.height = 6;

@@ -16,6 +16,7 @@
 #include "io/dataset.h"
 #include "io/jpeg.h"
 #include "io/sources.h"
+#include "sim/source.h"
 
 namespace {
 
@@ -44,11 +45,11 @@ int rule_seeds(const fs::path& out, const fuzzy::Definition& d, const std::strin
 
 // A short simulated flight recorded as a dataset, then spread over the corpora.
 bool dataset_seeds(const fs::path& out) {
-  auto scenario = io::load_scenario("manual", VIREO_SCENARIO_DIR);
+  auto scenario = sim::load_scenario("manual", VIREO_SCENARIO_DIR);
   if (!scenario.ok()) return false;
   sim::SimulatorOptions o;
   o.duration_s = 0.2;
-  io::SimulatorSource source(*scenario, o);
+  sim::SimulatorSource source(*scenario, o);
   const fs::path dir = out / "recorded";
   fs::remove_all(dir);
   auto writer = io::DatasetWriter::create(dir, source.cameras());
@@ -56,7 +57,7 @@ bool dataset_seeds(const fs::path& out) {
   int frames = 0;
   while (auto e = source.next()) {
     // Small crops of real frames: libFuzzer mutates inputs up to -max_len (64 KiB) well.
-    if (auto* f = std::get_if<io::Frame>(&*e); f && frames < 4) {
+    if (auto* f = std::get_if<sensor::Frame>(&*e); f && frames < 4) {
       const cv::Mat crop = f->image(cv::Rect(0, 0, 48, 36)).clone();
       const std::string stem = f->camera + "-" + std::to_string(frames++);
       std::vector<std::uint8_t> bytes;

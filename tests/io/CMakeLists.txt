@@ -6,7 +6,8 @@ target_link_libraries(vireo_io_test_support PRIVATE vireo_options vireo::io open
 
 vireo_test(vireo-test-io
   SOURCES dataset_test.cpp sim_source_test.cpp sequence_import_test.cpp
-  DEPS vireo::io vireo_io_test_support opencv_imgproc opencv_imgcodecs opencv_videoio LABELS unit)
+  DEPS vireo::io vireo::sim vireo_io_test_support opencv_imgproc opencv_imgcodecs opencv_videoio
+  LABELS unit)
 target_compile_definitions(vireo-test-io
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
 
@@ -21,7 +22,7 @@ target_link_libraries(vireo_omni_horizon_check
 add_executable(vireo-check-omni-horizon omni_horizon_tool.cpp)
 target_link_libraries(vireo-check-omni-horizon PRIVATE vireo_options vireo_omni_horizon_check)
 vireo_test(vireo-test-omni-horizon SOURCES omni_horizon_test.cpp
-  DEPS vireo::io vireo_io_test_support vireo_omni_horizon_check LABELS integration)
+  DEPS vireo::io vireo::sim vireo_io_test_support vireo_omni_horizon_check LABELS integration)
 target_compile_definitions(vireo-test-omni-horizon
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
 

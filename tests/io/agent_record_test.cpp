@@ -16,6 +16,8 @@
 #include "runtime/source_pump.h"
 
 namespace vireo::io {
+
+using sensor::CameraInfo;
 namespace {
 
 namespace fs = std::filesystem;

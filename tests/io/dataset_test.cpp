@@ -13,6 +13,17 @@
 #include "io/test_support.h"
 
 namespace vireo::io {
+
+using sensor::Event;
+using sensor::Frame;
+
+using sensor::CameraInfo;
+using sensor::GpsSample;
+using sensor::OnboardSample;
+using sensor::PanTiltMount;
+using sensor::PanTiltSample;
+using sensor::StateSample;
+using sensor::TruthSample;
 namespace {
 
 using test::read_file;

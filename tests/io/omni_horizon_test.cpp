@@ -11,8 +11,12 @@
 #include "io/omni_horizon_check.h"
 #include "io/sources.h"
 #include "io/test_support.h"
+#include "sim/source.h"
 
 namespace vireo::io {
+
+using sim::load_scenario;
+using sim::SimulatorSource;
 namespace {
 
 // Records `seconds` of a scenario with only the omni camera (and the state streams) on.

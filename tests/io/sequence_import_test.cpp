@@ -14,6 +14,10 @@
 #include "test_support.h"
 
 namespace vireo::io {
+
+using sensor::Frame;
+
+using sensor::CameraInfo;
 namespace {
 
 cv::Mat pattern(int seed) {

@@ -10,10 +10,22 @@
 
 #include "io/sources.h"
 #include "io/test_support.h"
+#include "sim/source.h"
 
 namespace vireo::io {
+
+using sim::scenario_names;
+
+using sensor::CameraInfo;
+using sensor::OnboardSample;
+using sensor::PanTiltSample;
+using sensor::TruthSample;
 namespace {
 
+using sensor::Frame;
+using sensor::FrameSource;
+using sim::load_scenario;
+using sim::SimulatorSource;
 using test::TempDir;
 
 sim::Scenario scenario(const std::string& name) {

@@ -32,8 +32,8 @@ struct Options {
 };
 
 struct CameraJob {
-  std::string name;          // output folder
-  const io::CameraInfo* in;  // the recorded camera whose stamps and mount are used
+  std::string name;              // output folder
+  const sensor::CameraInfo* in;  // the recorded camera whose stamps and mount are used
   int in_index;
 };
 
@@ -49,7 +49,7 @@ std::vector<std::int64_t> stamps_of(const io::DatasetReader& data, int index, co
   return stamps;
 }
 
-std::optional<std::string> write_camera(const fs::path& mav0, const io::CameraInfo& info,
+std::optional<std::string> write_camera(const fs::path& mav0, const sensor::CameraInfo& info,
                                         const std::vector<std::int64_t>& stamps,
                                         const povray::RenderResult& rendered, int supersample) {
   const fs::path folder = mav0 / info.name;
@@ -134,9 +134,9 @@ int main(int argc, char** argv) {
   const bool want_omni = o.cameras.find("omni") != std::string::npos;
   const bool want_stereo = o.cameras.find("stereo") != std::string::npos;
   const auto& cams = data->cameras();
-  const int omni_index = io::camera_index(cams, "cam_omni");
-  const int left_index = io::camera_index(cams, "cam_left");
-  const int right_index = io::camera_index(cams, "cam_right");
+  const int omni_index = sensor::camera_index(cams, "cam_omni");
+  const int left_index = sensor::camera_index(cams, "cam_left");
+  const int right_index = sensor::camera_index(cams, "cam_right");
   if (want_omni && omni_index < 0) return fail(o.in.string() + ": no cam_omni to take stamps from");
   if (want_stereo && (left_index < 0 || right_index < 0)) {
     return fail(o.in.string() + ": no cam_left and cam_right to take stamps from");
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   fs::create_directories(mav0);
   // Every non-camera stream is copied byte for byte: the flight stays the simulator's.
   std::set<std::string> camera_folders;
-  for (const io::CameraInfo& c : cams) camera_folders.insert(c.name);
+  for (const sensor::CameraInfo& c : cams) camera_folders.insert(c.name);
   for (const auto& entry : fs::directory_iterator(o.in / "mav0")) {
     if (!entry.is_directory() || camera_folders.count(entry.path().filename().string())) continue;
     fs::copy(entry.path(), mav0 / entry.path().filename(), fs::copy_options::recursive);
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
   }
 
   const auto& truth = data->truth();
-  auto render = [&](const io::CameraInfo& info, const std::vector<std::int64_t>& stamps,
+  auto render = [&](const sensor::CameraInfo& info, const std::vector<std::int64_t>& stamps,
                     const std::vector<povray::PovView>& views,
                     const povray::RenderOptions& ro) -> std::optional<std::string> {
     const auto t0 = std::chrono::steady_clock::now();
@@ -181,9 +181,9 @@ int main(int argc, char** argv) {
   };
 
   if (want_omni) {
-    const io::CameraInfo& recorded = cams[omni_index];
+    const sensor::CameraInfo& recorded = cams[omni_index];
     const povray::ParabolicOmni mirror;
-    const io::CameraInfo info = mirror.camera_info(recorded.body_T_sensor, recorded.rate_hz);
+    const sensor::CameraInfo info = mirror.camera_info(recorded.body_T_sensor, recorded.rate_hz);
     const std::vector<std::int64_t> stamps = stamps_of(*data, omni_index, o);
     std::vector<povray::PovView> views;
     for (std::int64_t t : stamps) {
@@ -195,8 +195,8 @@ int main(int argc, char** argv) {
     const povray::PovPinhole lens =
         povray::PovPinhole::from_hfov(320, 240, o.stereo_hfov_deg * geometry::kPi / 180);
     for (int index : {left_index, right_index}) {
-      const io::CameraInfo& recorded = cams[index];
-      const io::CameraInfo info =
+      const sensor::CameraInfo& recorded = cams[index];
+      const sensor::CameraInfo info =
           lens.camera_info(recorded.name, recorded.body_T_sensor, recorded.rate_hz);
       const std::vector<std::int64_t> stamps = stamps_of(*data, index, o);
       std::vector<povray::PovView> views;

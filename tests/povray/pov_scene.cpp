@@ -57,12 +57,13 @@ Vec3 pov_from_ned(const Vec3& ned) {
   return Vec3(ned.y(), -ned.z(), ned.x());
 }
 
-geometry::Pose world_T_body_at(const std::vector<sim::TruthSample>& truth, std::int64_t stamp_ns) {
+geometry::Pose world_T_body_at(const std::vector<sensor::TruthSample>& truth,
+                               std::int64_t stamp_ns) {
   const auto after =
       std::lower_bound(truth.begin(), truth.end(), stamp_ns,
-                       [](const sim::TruthSample& s, std::int64_t t) { return s.stamp_ns < t; });
-  const sim::TruthSample& b = after == truth.end() ? truth.back() : *after;
-  const sim::TruthSample& a = after == truth.begin() || after == truth.end() ? b : *(after - 1);
+                       [](const sensor::TruthSample& s, std::int64_t t) { return s.stamp_ns < t; });
+  const sensor::TruthSample& b = after == truth.end() ? truth.back() : *after;
+  const sensor::TruthSample& a = after == truth.begin() || after == truth.end() ? b : *(after - 1);
   const double span = static_cast<double>(b.stamp_ns - a.stamp_ns);
   const double w = span > 0 ? static_cast<double>(stamp_ns - a.stamp_ns) / span : 0.0;
   geometry::Pose pose = geometry::Pose::Identity();
@@ -79,11 +80,11 @@ std::string pov_vector(const Vec3& v) {
 
 // ---- the parabolic catadioptric camera ------------------------------------------------------
 
-io::CameraInfo ParabolicOmni::camera_info(const geometry::Pose& body_T_sensor,
-                                          double rate_hz) const {
-  io::CameraInfo c;
+sensor::CameraInfo ParabolicOmni::camera_info(const geometry::Pose& body_T_sensor,
+                                              double rate_hz) const {
+  sensor::CameraInfo c;
   c.name = "cam_omni";
-  c.model = io::CameraInfo::Model::omni;
+  c.model = sensor::CameraInfo::Model::omni;
   c.width = width;
   c.height = height;
   c.rate_hz = rate_hz;
@@ -208,11 +209,12 @@ PovPinhole PovPinhole::from_hfov(int width, int height, double hfov_rad) {
   return p;
 }
 
-io::CameraInfo PovPinhole::camera_info(const std::string& name, const geometry::Pose& body_T_sensor,
-                                       double rate_hz) const {
-  io::CameraInfo c;
+sensor::CameraInfo PovPinhole::camera_info(const std::string& name,
+                                           const geometry::Pose& body_T_sensor,
+                                           double rate_hz) const {
+  sensor::CameraInfo c;
   c.name = name;
-  c.model = io::CameraInfo::Model::pinhole;
+  c.model = sensor::CameraInfo::Model::pinhole;
   c.width = width;
   c.height = height;
   c.rate_hz = rate_hz;

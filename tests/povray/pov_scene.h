@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "geometry/frames.h"
-#include "io/frame_source.h"
+#include "sensor/frame_source.h"
 
 namespace vireo::povray {
 
@@ -60,7 +60,7 @@ struct ParabolicOmni {
   double inner_radius_px = 42.0;  ///< inside: the camera's own reflection (30 deg from the nadir)
   double reflectance = 0.9;
 
-  io::CameraInfo camera_info(const geometry::Pose& body_T_sensor, double rate_hz) const;
+  sensor::CameraInfo camera_info(const geometry::Pose& body_T_sensor, double rate_hz) const;
   /// 255 between the inner radius and 2 px inside the rim, 0 elsewhere.
   cv::Mat mask() const;
   /// The orthographic camera for the mirror at world_T_camera (NED). The vectors do not depend on
@@ -85,8 +85,8 @@ struct PovPinhole {
   /// Square pixels, principal point at the image centre, horizontal field of view `hfov_rad`
   /// (what POV-Ray's `angle` states): f = (width / 2) / tan(hfov / 2).
   static PovPinhole from_hfov(int width, int height, double hfov_rad);
-  io::CameraInfo camera_info(const std::string& name, const geometry::Pose& body_T_sensor,
-                             double rate_hz) const;
+  sensor::CameraInfo camera_info(const std::string& name, const geometry::Pose& body_T_sensor,
+                                 double rate_hz) const;
   /// As ParabolicOmni::pov_camera: independent of the output resolution.
   PovCamera pov_camera(const geometry::Pose& world_T_camera) const;
   /// The frame at world_T_camera (the world untransformed), rendered with `supersample` x
@@ -120,7 +120,8 @@ std::string animation_pov(const std::vector<PovView>& views, const std::string& 
 
 /// world_T_body at `stamp_ns` from a state stream (sorted by stamp, non-empty): position
 /// interpolated linearly, attitude by slerp, clamped to the stream's ends.
-geometry::Pose world_T_body_at(const std::vector<sim::TruthSample>& truth, std::int64_t stamp_ns);
+geometry::Pose world_T_body_at(const std::vector<sensor::TruthSample>& truth,
+                               std::int64_t stamp_ns);
 
 /// A POV vector literal "<x, y, z>" with full precision.
 std::string pov_vector(const geometry::Vec3& v);

@@ -68,10 +68,10 @@ Replayed record_render_replay(const std::string& name, const std::string& scenar
   return r;
 }
 
-std::vector<sim::StateSample> truth_of(const fs::path& dataset) {
+std::vector<sensor::StateSample> truth_of(const fs::path& dataset) {
   auto data = io::DatasetReader::open(dataset);
   EXPECT_TRUE(data) << data.error();
-  std::vector<sim::StateSample> truth;
+  std::vector<sensor::StateSample> truth;
   if (data) {
     for (const auto& t : data->truth()) truth.push_back(t);
   }

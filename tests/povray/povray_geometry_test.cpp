@@ -37,10 +37,10 @@ geometry::Pose body_pose() {
 }
 
 // The camera as a dataset reader sees it: through the sensor.yaml text.
-io::CameraInfo through_yaml(const io::CameraInfo& written) {
+sensor::CameraInfo through_yaml(const sensor::CameraInfo& written) {
   auto parsed = io::parse_sensor_yaml(io::sensor_yaml(written), "sensor.yaml");
   EXPECT_TRUE(parsed) << parsed.error();
-  io::CameraInfo c = parsed->camera;
+  sensor::CameraInfo c = parsed->camera;
   c.name = written.name;
   return c;
 }
@@ -116,7 +116,7 @@ TEST(PovrayGeometry, ParabolicMirrorMatchesTheUnifiedModelWithXiOne) {
   const povray::ParabolicOmni mirror;
   geometry::Pose body_T_sensor = geometry::Pose::Identity();
   body_T_sensor.translation() = Vec3(0, 0, 0.3);  // as the simulator mounts it
-  const io::CameraInfo info = through_yaml(mirror.camera_info(body_T_sensor, 15));
+  const sensor::CameraInfo info = through_yaml(mirror.camera_info(body_T_sensor, 15));
   const camera::OmniCamera model = info.omni();
   ASSERT_DOUBLE_EQ(model.xi, 1.0);
   const geometry::Pose world_T_cam = body_pose() * info.body_T_sensor;
@@ -195,7 +195,7 @@ TEST(PovrayGeometry, PerspectiveCameraMatchesThePinholeModel) {
   geometry::Pose body_T_left = geometry::Pose::Identity();
   body_T_left.linear() << 0, -1, 0, 1, 0, 0, 0, 0, 1;  // the simulator's stereo mount
   body_T_left.translation() = Vec3(0.05, -0.05, 0.2);
-  const io::CameraInfo info = through_yaml(lens.camera_info("cam_left", body_T_left, 15));
+  const sensor::CameraInfo info = through_yaml(lens.camera_info("cam_left", body_T_left, 15));
   const camera::PinholeCamera model = info.pinhole();
   const geometry::Pose world_T_cam = body_pose() * info.body_T_sensor;
   std::vector<Vec3> world;

@@ -15,11 +15,11 @@ namespace {
 using geometry::rad;
 
 // A vehicle turning at 10 deg/s while flying north at 2 m/s at 5 m, sampled at 100 Hz.
-std::vector<sim::StateSample> turning_flight(double seconds) {
-  std::vector<sim::StateSample> out;
+std::vector<sensor::StateSample> turning_flight(double seconds) {
+  std::vector<sensor::StateSample> out;
   for (int k = 0; k <= static_cast<int>(seconds * 100); ++k) {
     const double t = k / 100.0;
-    sim::StateSample s;
+    sensor::StateSample s;
     s.stamp_ns = static_cast<std::int64_t>(std::llround(t * 1e9));
     s.world_p_m = {2 * t, 0, -5};
     s.world_q_body = geometry::Quat(geometry::rotation_from_euler({0.1, -0.05, rad(170 + 10 * t)}));

@@ -35,7 +35,7 @@ Outcome run(const std::string& args) {
 TEST(ScoreTool, AnExceptionOutOfMainIsOneLineAndExitCodeOne) {
   std::random_device rd;
   const fs::path dir = fs::temp_directory_path() / ("vireo-score-tool-" + std::to_string(rd()));
-  io::CameraInfo cam;
+  sensor::CameraInfo cam;
   cam.name = "cam_left";
   cam.width = 32;
   cam.height = 24;
@@ -44,7 +44,7 @@ TEST(ScoreTool, AnExceptionOutOfMainIsOneLineAndExitCodeOne) {
   cam.distortion_coefficients = {0, 0, 0, 0};
   auto w = io::DatasetWriter::create(dir / "data", {cam});
   ASSERT_TRUE(w.ok()) << w.error();
-  io::TruthSample t;
+  sensor::TruthSample t;
   t.stamp_ns = 100;
   ASSERT_EQ((*w)->write(t), std::nullopt);
   ASSERT_EQ((*w)->close(), std::nullopt);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sim/scenario.h"
+#include "sim/source.h"
 
 namespace vireo::sim {
 namespace {
@@ -119,7 +120,7 @@ TEST(Scenario, CameraSectionChangesRatesBaselineAndResolution) {
 }
 
 TEST(Scenario, OmniConventionOpencvKeepsTheRenderedCamera) {
-  // Only the description changes (io::camera_info writes fv > 0); the renderer's model does not.
+  // Only the description changes (sim::camera_info writes fv > 0); the renderer's model does not.
   auto r = parse_scenario("cameras:\n  cam_omni: {convention: opencv}\n", "c.yaml");
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_TRUE(r->cameras[0].omni_opencv_convention);

@@ -11,6 +11,9 @@
 #include "sim/targets.h"
 
 namespace vireo::sim {
+
+using sensor::GpsSample;
+using sensor::StateSample;
 namespace {
 
 using geometry::deg;

@@ -15,6 +15,11 @@
 #include "sim/simulator.h"
 
 namespace vireo::sim {
+
+using sensor::GpsSample;
+using sensor::OnboardSample;
+using sensor::PanTiltSample;
+using sensor::TruthSample;
 namespace {
 
 using geometry::deg;

@@ -10,6 +10,7 @@
 #include "io/sources.h"
 #include "render/pinhole_renderer.h"
 #include "sim/rig.h"
+#include "sim/source.h"
 #include "stereo/height.h"
 
 namespace vireo::stereo {
@@ -30,7 +31,7 @@ const render::World& world() {
 SimPair render_pair(double height_m, double roll_deg, double pitch_deg,
                     std::optional<StereoRig>& rig) {
   const auto cams = sim::default_rig(sim::RigParams{}, sim::PanTiltParams{});
-  auto r = make_rig(io::camera_info(cams[1], {}, {}), io::camera_info(cams[2], {}, {}));
+  auto r = make_rig(sim::camera_info(cams[1], {}, {}), sim::camera_info(cams[2], {}, {}));
   EXPECT_TRUE(r.ok());
   rig = *r;
   geometry::Pose world_T_body = geometry::Pose::Identity();

@@ -6,14 +6,15 @@
 
 #include "io/sources.h"
 #include "sim/rig.h"
+#include "sim/source.h"
 #include "stereo/rig.h"
 
 namespace vireo::stereo {
 namespace {
 
-std::pair<io::CameraInfo, io::CameraInfo> sim_pair() {
+std::pair<sensor::CameraInfo, sensor::CameraInfo> sim_pair() {
   const auto cams = sim::default_rig(sim::RigParams{}, sim::PanTiltParams{});
-  return {io::camera_info(cams[1], {}, {}), io::camera_info(cams[2], {}, {})};
+  return {sim::camera_info(cams[1], {}, {}), sim::camera_info(cams[2], {}, {})};
 }
 
 TEST(StereoRig, SimulatorPairIsRectifiedWithItsBaseline) {
@@ -33,18 +34,18 @@ TEST(StereoRig, SimulatorPairIsRectifiedWithItsBaseline) {
 
 TEST(StereoRig, BadCalibrationsFailAtLoadNamingTheField) {
   auto [l, r] = sim_pair();
-  io::CameraInfo same = l;
+  sensor::CameraInfo same = l;
   same.name = "cam_right";
   auto rig = make_rig(l, same);
   ASSERT_FALSE(rig.ok());
   EXPECT_NE(rig.error().find("baseline"), std::string::npos) << rig.error();
-  io::CameraInfo big = r;
+  sensor::CameraInfo big = r;
   big.width = 640;
   big.height = 480;
   rig = make_rig(l, big);
   ASSERT_FALSE(rig.ok());
   EXPECT_NE(rig.error().find("resolution 640x480"), std::string::npos) << rig.error();
-  io::CameraInfo three = r;
+  sensor::CameraInfo three = r;
   three.intrinsics = {1, 2, 3};
   rig = make_rig(l, three);
   ASSERT_FALSE(rig.ok());

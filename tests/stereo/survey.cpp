@@ -7,6 +7,7 @@
 #include "geometry/frames.h"
 #include "io/sources.h"
 #include "sim/simulator.h"
+#include "sim/source.h"
 
 namespace vireo::stereo::test {
 
@@ -27,8 +28,8 @@ SurveyResult run_survey(const sim::Scenario& scenario, double duration_s, std::u
     if (sim.cameras()[i].name == "cam_left") li = static_cast<int>(i);
     if (sim.cameras()[i].name == "cam_right") ri = static_cast<int>(i);
   }
-  const auto info_l = io::camera_info(sim.cameras()[li], scenario.pantilt, {});
-  const auto info_r = io::camera_info(sim.cameras()[ri], scenario.pantilt, {});
+  const auto info_l = sim::camera_info(sim.cameras()[li], scenario.pantilt, {});
+  const auto info_r = sim::camera_info(sim.cameras()[ri], scenario.pantilt, {});
   auto rig = make_rig(info_l, info_r);
   if (!rig.ok()) return res;
   const geometry::Pose body_T_left = info_l.body_T_sensor;

@@ -3,13 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "io/sources.h"
+#include "sim/source.h"
 #include "stereo/survey.h"
 
 namespace vireo::stereo::test {
 namespace {
 
 TEST(StereoSurvey, Full60sFlightMeetsTheBars) {
-  auto s = io::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
+  auto s = sim::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
   ASSERT_TRUE(s.ok()) << s.error();
   for (std::uint64_t seed : {1, 2}) {
     const SurveyResult r = run_survey(*s, 60, seed);
@@ -23,7 +24,7 @@ TEST(StereoSurvey, Full60sFlightMeetsTheBars) {
 }
 
 TEST(StereoSurvey, WithoutIcpRefinementTheCorrespondencesAloneAlsoMeetTheBars) {
-  auto s = io::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
+  auto s = sim::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
   ASSERT_TRUE(s.ok()) << s.error();
   OdometryConfig c;
   c.refine_icp = false;

@@ -10,13 +10,14 @@
 #include <algorithm>
 
 #include "io/sources.h"
+#include "sim/source.h"
 #include "stereo/survey.h"
 
 namespace vireo::stereo::test {
 namespace {
 
 TEST(StereoSurveySparse, LowAltitudeOverSparseTextureMeetsTheBars) {
-  auto s = io::load_scenario("stereo-survey-sparse", VIREO_SCENARIO_DIR);
+  auto s = sim::load_scenario("stereo-survey-sparse", VIREO_SCENARIO_DIR);
   ASSERT_TRUE(s.ok()) << s.error();
   const SurveyResult r = run_survey(*s, 60, 1);
   std::cout << summary(r) << "\n";

@@ -4,13 +4,14 @@
 #include <gtest/gtest.h>
 
 #include "io/sources.h"
+#include "sim/source.h"
 #include "stereo/survey.h"
 
 namespace vireo::stereo::test {
 namespace {
 
 sim::Scenario survey() {
-  auto s = io::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
+  auto s = sim::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
   if (!s.ok()) ADD_FAILURE() << s.error();
   return s.ok() ? *s : sim::default_scenario();
 }

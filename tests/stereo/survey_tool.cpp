@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/sources.h"
+#include "sim/source.h"
 #include "stereo/survey.h"
 
 int main(int argc, char** argv) {
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
       return a == "--help" ? 0 : 2;
     }
   }
-  const auto s = io::load_scenario(scenario, VIREO_SCENARIO_DIR);
+  const auto s = sim::load_scenario(scenario, VIREO_SCENARIO_DIR);
   if (!s.ok()) {
     std::cerr << "vireo-stereo-survey: " << s.error() << "\n";
     return 1;

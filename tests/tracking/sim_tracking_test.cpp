@@ -16,6 +16,7 @@
 
 #include "io/sources.h"
 #include "sim/simulator.h"
+#include "sim/source.h"
 #include "tracking/scenes.h"
 #include "tracking/tracker.h"
 
@@ -25,7 +26,7 @@ namespace {
 constexpr double kVanHalfLength_m = 2.5, kVanHalfWidth_m = 1.0, kVanHeight_m = 2.0;
 
 sim::Scenario track_van() {
-  auto s = io::load_scenario("track-van", VIREO_SCENARIO_DIR);
+  auto s = sim::load_scenario("track-van", VIREO_SCENARIO_DIR);
   EXPECT_TRUE(s.ok()) << s.error();
   sim::Scenario sc = s.ok() ? *s : sim::default_scenario();
   for (auto& cam : sc.cameras) cam.enabled = cam.name == "cam_track";  // render only that one

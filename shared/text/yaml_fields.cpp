@@ -1,10 +1,10 @@
-#include "sim/yaml_fields.h"
+#include "text/yaml_fields.h"
 
 #include <charconv>
 #include <cmath>
 #include <sstream>
 
-namespace vireo::sim::yaml {
+namespace vireo::text::yaml {
 
 namespace {
 
@@ -220,4 +220,4 @@ Map element(const YAML::Node& seq, std::size_t i, const std::string& source,
   return Map(seq[i], source, path + "[" + std::to_string(i) + "]");
 }
 
-}  // namespace vireo::sim::yaml
+}  // namespace vireo::text::yaml

@@ -1,13 +1,14 @@
 /// @file
-/// The values the simulator emits besides camera frames. Frames and units as in design.md §3.2:
-/// world NED, body FRD, world_q_body Hamilton; stamps in nanoseconds of simulated time.
+/// The vehicle-state samples a source emits besides camera frames (the simulator, a dataset).
+/// Frames and units as in design.md §3.2: world NED, body FRD, world_q_body Hamilton; stamps in
+/// nanoseconds of simulated time.
 #pragma once
 
 #include <cstdint>
 
 #include "geometry/frames.h"
 
-namespace vireo::sim {
+namespace vireo::sensor {
 
 /// A vehicle state in the EuRoC `state_groundtruth_estimate0` columns.
 struct StateSample {
@@ -38,4 +39,4 @@ struct PanTiltSample {
   double tilt_cmd = 0;  ///< 0..255
 };
 
-}  // namespace vireo::sim
+}  // namespace vireo::sensor

@@ -1,12 +1,13 @@
 /// @file
-/// Expected failures as values: a decoded value or the reason it could not be had.
+/// Expected failures as values: a value or the reason it could not be had. The one such type
+/// of the project, below every library (design.md §2 rule 6).
 #pragma once
 
 #include <cassert>
 #include <utility>
 #include <variant>
 
-namespace vireo::protocol {
+namespace vireo::base {
 
 template <class T, class E>
 class Result {
@@ -38,4 +39,4 @@ class Result {
   std::variant<T, E> v_;
 };
 
-}  // namespace vireo::protocol
+}  // namespace vireo::base

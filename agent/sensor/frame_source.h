@@ -1,7 +1,8 @@
 /// @file
 /// Where the vision loops get their frames and the vehicle's state (design.md §2 rule 5): the
 /// simulator, a dataset replay and a V4L2 device or video file all implement FrameSource, so the
-/// loops cannot tell them apart.
+/// loops cannot tell them apart. The interface sits below all of them, so a vision core or the
+/// agent's runtime never depends on a particular source (the simulator least of all).
 ///
 /// Thread-safety: a FrameSource is driven by one thread (`next()`); `actuators()` methods may be
 /// called from any thread.
@@ -10,61 +11,16 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 
-#include "camera/omni.h"
-#include "camera/pinhole.h"
-#include "geometry/frames.h"
-#include "sim/samples.h"
+#include "sensor/camera_info.h"
+#include "sensor/samples.h"
 
-namespace vireo::io {
-
-using sim::GpsSample;
-using sim::OnboardSample;
-using sim::PanTiltSample;
-using sim::StateSample;
-using sim::TruthSample;
-
-/// Vireo's extension of a camera's sensor.yaml for a camera on the pan-tilt platform:
-///   body_T_camera(pan, tilt) = body_T_platform * Rz(pan) * Ry(-tilt) * platform_T_camera,
-/// with the platform frame body-aligned (FRD) and the angles from pantilt0/data.csv.
-///
-/// The servos' command scale: counts 0..kMaxCmd span each range linearly, count 0 at the
-/// minimum (pan: left, tilt: up) and kMaxCmd at the maximum (docs/datasets.md, `pantilt:`).
-struct PanTiltMount {
-  static constexpr double kMaxCmd = 255;
-  geometry::Pose body_T_platform = geometry::Pose::Identity();
-  geometry::Pose platform_T_camera = geometry::Pose::Identity();
-  double pan_min_rad = 0, pan_max_rad = 0;
-  double tilt_min_rad = 0, tilt_max_rad = 0;
-
-  geometry::Pose body_T_camera(double pan_rad, double tilt_rad) const;
-  double pan_rad_per_cmd() const { return (pan_max_rad - pan_min_rad) / kMaxCmd; }
-  double tilt_rad_per_cmd() const { return (tilt_max_rad - tilt_min_rad) / kMaxCmd; }
-};
-
-/// A camera's calibration, as a Kalibr/EuRoC sensor.yaml states it (design.md §3.2).
-struct CameraInfo {
-  enum class Model { pinhole, omni };
-  std::string name;  ///< the dataset folder name: cam_omni, cam_left, cam0, ...
-  Model model = Model::pinhole;
-  int width = 0, height = 0;
-  double rate_hz = 0;
-  geometry::Pose body_T_sensor = geometry::Pose::Identity();  ///< T_BS
-  std::vector<double> intrinsics;  ///< pinhole: fu fv cu cv; omni: xi fu fv cu cv
-  std::string distortion_model = "radial-tangential";
-  std::vector<double> distortion_coefficients{0, 0, 0, 0};  ///< k1 k2 p1 p2
-  std::string comment;
-  cv::Mat mask;  ///< omni: CV_8UC1, non-zero = usable pixel; empty = all usable
-  std::optional<PanTiltMount> pantilt;
-
-  /// Preconditions: model == pinhole (resp. omni) and intrinsics of the right size.
-  camera::PinholeCamera pinhole() const;
-  camera::OmniCamera omni() const;
-};
+namespace vireo::sensor {
 
 struct Frame {
   std::string camera;    ///< CameraInfo::name
@@ -114,7 +70,4 @@ class FrameSource {
   virtual std::string description() const = 0;
 };
 
-/// Index of the camera called `name`, or -1.
-int camera_index(const std::vector<CameraInfo>& cameras, const std::string& name);
-
-}  // namespace vireo::io
+}  // namespace vireo::sensor

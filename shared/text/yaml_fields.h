@@ -2,7 +2,7 @@
 /// Reading YAML configuration with errors that name the file, the line and the field
 /// (design.md §2 rule 6): "manual.yaml:14: field 'pilot.roll_amplitude_deg': expected a number,
 /// got 'x'". Unknown keys are errors too, so a typo does not silently fall back to a default.
-/// Used by the scenario parser here and by the dataset reader in agent/io.
+/// Used by the scenario parser (sim/) and the sensor.yaml reader (io/).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace vireo::sim::yaml {
+namespace vireo::text::yaml {
 
 /// The one error type of these readers; `what()` is the full message.
 class FieldError : public std::runtime_error {
@@ -78,4 +78,4 @@ Map element(const YAML::Node& seq, std::size_t i, const std::string& source,
 /// A number out of a scalar node, or FieldError at its line.
 double as_number(const YAML::Node& n, const std::string& source, const std::string& path);
 
-}  // namespace vireo::sim::yaml
+}  // namespace vireo::text::yaml
