@@ -3,7 +3,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 vireo_library(io
-  SOURCES dataset.cpp jpeg.cpp png.cpp sequence_import.cpp sources.cpp
+  SOURCES dataset.cpp dataset_csv.cpp dataset_writer.cpp frame_source.cpp jpeg.cpp png.cpp
+          sensor_yaml.cpp sequence_import.cpp sources.cpp
   DEPS vireo::sim vireo::camera vireo::geometry vireo::protocol yaml-cpp opencv_core
   PRIVATE_DEPS PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
 
