@@ -105,11 +105,24 @@ protocol::Result<ScriptedSelect, std::string> parse_select(const std::string& te
   return s;
 }
 
-ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::string& version) {
+namespace {
+
+// The command line as CLI11 fills it in, before its options are checked against each other.
+struct CommandLine {
   AgentOptions o;
   std::string gen_key;
-  CLI::App app{"vireo-agent: the onboard vision and control agent of Vireo"};
-  app.set_version_flag("--version", "vireo-agent " + version);
+  std::string speed = "realtime";
+  std::uint64_t seed = 0;
+  std::string record;
+  std::string estimates;
+  std::string select;
+  CLI::Option* scenario = nullptr;
+  CLI::Option* seed_opt = nullptr;
+};
+
+// The process and its link, --listen to --gen-key (in --help's order).
+void add_process_options(CLI::App& app, CommandLine& c) {
+  AgentOptions& o = c.o;
   app.add_option("--listen", o.listen, "UDP address to listen on, HOST:PORT")
       ->check(endpoint())
       ->capture_default_str();
@@ -125,27 +138,29 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
   app.add_option("--health-rate", o.health_rate_hz, "agent health telemetry rate, Hz")
       ->check(finite_in(1, 50))
       ->capture_default_str();
-  app.add_option("--gen-key", gen_key, "write a new random key to FILE (mode 0600) and exit");
+  app.add_option("--gen-key", c.gen_key, "write a new random key to FILE (mode 0600) and exit");
+}
+
+// Frames, loops and what they write, --source to --progress (in --help's order).
+void add_source_options(CLI::App& app, CommandLine& c) {
+  AgentOptions& o = c.o;
   app.add_option("--source", o.source,
                  "where frames come from: sim, dataset:DIR, v4l2:/dev/videoN, video:FILE, or none "
                  "(link only, no cameras)")
       ->check(source_spec())
       ->capture_default_str();
-  auto* scenario = app.add_option("--scenario", o.scenario,
-                                  "--source sim: scenario NAME (resources/scenarios) or FILE.yaml")
-                       ->capture_default_str();
+  c.scenario = app.add_option("--scenario", o.scenario,
+                              "--source sim: scenario NAME (resources/scenarios) or FILE.yaml")
+                   ->capture_default_str();
   app.add_option("--scenarios-dir", o.scenarios_dir, "where --scenario NAME is looked up");
-  std::string speed = "realtime";
-  app.add_option("--speed", speed,
+  app.add_option("--speed", c.speed,
                  "realtime (paced to the stamps) or max (as fast as possible, lock-step)")
       ->check(CLI::IsMember({"realtime", "max"}))
       ->capture_default_str();
-  std::uint64_t seed = 0;
-  auto* seed_opt =
-      app.add_option("--seed", seed, "--source sim: random seed (default: the scenario's)")
+  c.seed_opt =
+      app.add_option("--seed", c.seed, "--source sim: random seed (default: the scenario's)")
           ->check(integer_in(0, std::numeric_limits<long>::max()));
-  std::string record;
-  app.add_option("--record-dataset", record,
+  app.add_option("--record-dataset", c.record,
                  "write every frame and state to DIR in the ASL/EuRoC layout (docs/datasets.md)");
   app.add_option("--controllers", o.controllers_dir,
                  "the servoing controllers pan.json, tilt.json, heading.json (docs/fuzzy.md) "
@@ -153,11 +168,9 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
   app.add_option("--state-rate", o.state_rate_hz, "VehicleState messages per second")
       ->check(finite_in(1, 100))
       ->capture_default_str();
-  std::string estimates;
-  app.add_option("--estimates", estimates,
+  app.add_option("--estimates", c.estimates,
                  "write attitude.csv, stereo.csv, tracking.csv (one row per frame) into DIR");
-  std::string select;
-  app.add_option("--select", select,
+  app.add_option("--select", c.select,
                  "select a template: CAMERA:X,Y,W,H@SECONDS (full-resolution pixels of the frame "
                  "SECONDS after the first)")
       ->check([](const std::string& text) {
@@ -169,6 +182,42 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
                "the target (the operator's switch; set_heading_control changes it)");
   app.add_flag("--progress", o.progress,
                "show progress (frames, rate, time left) even when stderr is not a terminal");
+}
+
+// Fills in what the text options say and the defaults; "" or the operator's one-line error.
+std::string finish(CommandLine& c) {
+  AgentOptions& o = c.o;
+  o.speed = c.speed == "max" ? AgentOptions::Speed::max : AgentOptions::Speed::realtime;
+  if (c.seed_opt->count() > 0) o.seed = c.seed;
+  if (!c.record.empty()) o.record_dataset = c.record;
+  if (!c.estimates.empty()) o.estimates_dir = c.estimates;
+  if (!c.select.empty()) o.select = parse_select(c.select).value();
+  if (o.source != "sim" && (c.scenario->count() > 0 || c.seed_opt->count() > 0)) {
+    return std::string("vireo-agent: ") + (c.scenario->count() > 0 ? "--scenario" : "--seed") +
+           " applies only to --source sim (see --help)\n";
+  }
+  if (o.source == "none" && o.record_dataset) {
+    return "vireo-agent: --record-dataset needs a source with frames, not --source none\n";
+  }
+  if (o.scenarios_dir.empty()) o.scenarios_dir = VIREO_SCENARIO_DIR;
+  if (o.controllers_dir.empty()) o.controllers_dir = VIREO_CONTROLLERS_DIR;
+  if (!c.gen_key.empty()) {
+    o.gen_key = c.gen_key;
+  } else if (!o.no_link && o.key_file.empty()) {
+    return "vireo-agent: --key FILE is required (make one with: vireo-agent --gen-key FILE),"
+           " or pass --no-link\n";
+  }
+  return {};
+}
+
+}  // namespace
+
+ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::string& version) {
+  CommandLine c;
+  CLI::App app{"vireo-agent: the onboard vision and control agent of Vireo"};
+  app.set_version_flag("--version", "vireo-agent " + version);
+  add_process_options(app, c);
+  add_source_options(app, c);
 
   ParseOutcome out;
   try {
@@ -183,40 +232,18 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
     out.exit_code = 2;
     std::string what = e.what();
     // One line whatever the parser says (some CLI11 messages span lines).
-    for (char& c : what) {
-      if (c == '\n' || c == '\r') c = ' ';
+    for (char& ch : what) {
+      if (ch == '\n' || ch == '\r') ch = ' ';
     }
     out.text = "vireo-agent: " + what + " (see --help)\n";
     return out;
   }
-  o.speed = speed == "max" ? AgentOptions::Speed::max : AgentOptions::Speed::realtime;
-  if (seed_opt->count() > 0) o.seed = seed;
-  if (!record.empty()) o.record_dataset = record;
-  if (!estimates.empty()) o.estimates_dir = estimates;
-  if (!select.empty()) o.select = parse_select(select).value();
-  if (o.source != "sim" && (scenario->count() > 0 || seed_opt->count() > 0)) {
+  if (std::string error = finish(c); !error.empty()) {
     out.exit_code = 2;
-    out.text = std::string("vireo-agent: ") + (scenario->count() > 0 ? "--scenario" : "--seed") +
-               " applies only to --source sim (see --help)\n";
+    out.text = error;
     return out;
   }
-  if (o.source == "none" && o.record_dataset) {
-    out.exit_code = 2;
-    out.text = "vireo-agent: --record-dataset needs a source with frames, not --source none\n";
-    return out;
-  }
-  if (o.scenarios_dir.empty()) o.scenarios_dir = VIREO_SCENARIO_DIR;
-  if (o.controllers_dir.empty()) o.controllers_dir = VIREO_CONTROLLERS_DIR;
-  if (!gen_key.empty()) {
-    o.gen_key = gen_key;
-  } else if (!o.no_link && o.key_file.empty()) {
-    out.exit_code = 2;
-    out.text =
-        "vireo-agent: --key FILE is required (make one with: vireo-agent --gen-key FILE),"
-        " or pass --no-link\n";
-    return out;
-  }
-  out.options = o;
+  out.options = c.o;
   return out;
 }
 

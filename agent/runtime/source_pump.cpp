@@ -93,6 +93,71 @@ int SourcePump::run_source() {
   return code;
 }
 
+namespace {
+
+// Progress on stderr while the pump runs (PumpConfig::progress): on a terminal one line rewritten
+// twice a second, otherwise a line every 5 s.
+class ProgressReport {
+ public:
+  ProgressReport(const PumpConfig& config, std::chrono::steady_clock::time_point wall_start,
+                 std::optional<std::pair<std::int64_t, std::int64_t>> span)
+      : terminal_(config.progress_terminal),
+        wall_start_(wall_start),
+        next_(wall_start),
+        span_(span) {
+    if (span_) total_s_ = static_cast<double>(span_->second - span_->first) * 1e-9;
+    if (config.duration_s > 0 && (total_s_ == 0 || config.duration_s < total_s_)) {
+      total_s_ = config.duration_s;
+    }
+  }
+
+  // After the event stamped `stamp_ns`; `s` counts it.
+  void update(std::int64_t stamp_ns, const PumpStats& s) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_) return;
+    next_ = now + std::chrono::milliseconds(terminal_ ? 500 : 5000);
+    const double elapsed = std::chrono::duration<double>(now - wall_start_).count();
+    const double done =
+        static_cast<double>(stamp_ns - (span_ ? span_->first : s.first_stamp_ns)) * 1e-9;
+    const std::string line = progress_line(s.frames, elapsed, done, total_s_);
+    if (terminal_) {
+      std::fprintf(stderr, "\r\033[Kprogress: %s", line.c_str());
+      printed_ = true;
+    } else {
+      std::fprintf(stderr, "progress: %s\n", line.c_str());
+    }
+    std::fflush(stderr);
+  }
+
+  // Clears the terminal's progress line.
+  void finish() const {
+    if (printed_) std::fputs("\r\033[K", stderr);
+  }
+
+ private:
+  bool terminal_;
+  std::chrono::steady_clock::time_point wall_start_;
+  std::chrono::steady_clock::time_point next_;
+  std::optional<std::pair<std::int64_t, std::int64_t>> span_;
+  double total_s_ = 0;
+  bool printed_ = false;
+};
+
+// "source: 1500 frames, 8600 events, 20.00 s of source time in 17.71 s (84.7 frames/s)".
+std::string summary_line(const PumpStats& s, double elapsed_s) {
+  const double covered =
+      s.first_stamp_ns >= 0 ? static_cast<double>(s.last_stamp_ns - s.first_stamp_ns) * 1e-9 : 0;
+  char summary[200];
+  std::snprintf(summary, sizeof summary,
+                "source: %llu frames, %llu events, %.2f s of source time in %.2f s (%.1f frames/s)",
+                static_cast<unsigned long long>(s.frames),
+                static_cast<unsigned long long>(s.events), covered, elapsed_s,
+                elapsed_s > 0 ? static_cast<double>(s.frames) / elapsed_s : 0.0);
+  return summary;
+}
+
+}  // namespace
+
 int SourcePump::pump(io::FrameSource& source) {
   std::unique_ptr<io::DatasetWriter> writer;
   if (config_.record_dir) {
@@ -105,16 +170,9 @@ int SourcePump::pump(io::FrameSource& source) {
     log_("recording the dataset into " + config_.record_dir->string());
   }
   const auto wall_start = std::chrono::steady_clock::now();
-  auto next_progress = wall_start;
-  const auto span = source.span_ns();
-  double total_s = 0;
-  if (span) total_s = static_cast<double>(span->second - span->first) * 1e-9;
-  if (config_.duration_s > 0 && (total_s == 0 || config_.duration_s < total_s)) {
-    total_s = config_.duration_s;
-  }
+  ProgressReport progress(config_, wall_start, source.span_ns());
   const std::int64_t duration_ns =
       static_cast<std::int64_t>(std::llround(config_.duration_s * 1e9));
-  bool printed_progress = false;
   int code = 0;
   bool duration_reached = false;
 
@@ -146,24 +204,9 @@ int SourcePump::pump(io::FrameSource& source) {
       }
     }
     if (on_event) on_event(*e);
-    if (config_.progress) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now >= next_progress) {
-        next_progress = now + std::chrono::milliseconds(config_.progress_terminal ? 500 : 5000);
-        const double elapsed = std::chrono::duration<double>(now - wall_start).count();
-        const double done = static_cast<double>(t - (span ? span->first : s.first_stamp_ns)) * 1e-9;
-        const std::string line = progress_line(s.frames, elapsed, done, total_s);
-        if (config_.progress_terminal) {
-          std::fprintf(stderr, "\r\033[Kprogress: %s", line.c_str());
-          printed_progress = true;
-        } else {
-          std::fprintf(stderr, "progress: %s\n", line.c_str());
-        }
-        std::fflush(stderr);
-      }
-    }
+    if (config_.progress) progress.update(t, s);
   }
-  if (printed_progress) std::fputs("\r\033[K", stderr);
+  progress.finish();
   if (writer) {
     if (auto err = writer->close()) {
       log_("vireo-agent: --record-dataset: " + *err);
@@ -174,18 +217,9 @@ int SourcePump::pump(io::FrameSource& source) {
     log_("vireo-agent: source failed: " + source.error());
     code = 1;
   }
-  const PumpStats s = stats();
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const double covered =
-      s.first_stamp_ns >= 0 ? static_cast<double>(s.last_stamp_ns - s.first_stamp_ns) * 1e-9 : 0;
-  char summary[200];
-  std::snprintf(summary, sizeof summary,
-                "source: %llu frames, %llu events, %.2f s of source time in %.2f s (%.1f frames/s)",
-                static_cast<unsigned long long>(s.frames),
-                static_cast<unsigned long long>(s.events), covered, elapsed,
-                elapsed > 0 ? static_cast<double>(s.frames) / elapsed : 0.0);
-  log_(summary);
+  log_(summary_line(stats(), elapsed));
   if (writer && code == 0) {
     log_("recorded " + std::to_string(writer->frames_written()) + " frames into " +
          config_.record_dir->string());
