@@ -166,32 +166,42 @@ void OmniRenderer::render(const RenderState& state, cv::Mat& out) const {
   const int w = m.camera.width;
   const int h = m.camera.height;
   const detail::WorldData& wd = m.world.data();
-  const detail::FrameParams fp = detail::make_frame(
-      wd, state.world_T_camera.linear(), state.world_T_camera.translation(), state.exposure);
-  cv::Mat compact =
-      detail::scratch_image(0, 1, std::max<int>(8, static_cast<int>(m.rays.x.size())), CV_8UC4);
-  if (m.rays.count > 0)
-    detail::shade_bgrx_fn()(detail::make_kernel_input(wd, fp), detail::arrays(m.rays),
-                            compact.ptr<std::uint32_t>());
+  const std::size_t poses = state.exposure_world_T_camera.size();
+  const int count = poses >= 2 ? static_cast<int>(poses) : 1;
+  assert(count <= 256);
   cv::Mat pre = detail::scratch_image(1, h, w, CV_8UC3);
-  const std::uint8_t* src = compact.data;
-  for (const Span& s : m.outside)
-    std::memset(pre.ptr<std::uint8_t>(s.row) + 3 * s.u0, 0, 3 * s.len);
-  for (const Run& r : m.runs) {
-    std::uint8_t* dst = pre.ptr<std::uint8_t>(r.row) + 3 * r.u0;
-    const std::uint8_t* s = src + 4 * r.offset;
-    for (int k = 0; k < r.len; ++k) {
-      dst[3 * k] = s[4 * k];
-      dst[3 * k + 1] = s[4 * k + 1];
-      dst[3 * k + 2] = s[4 * k + 2];
+  cv::Mat sum;
+  for (int k = 0; k < count; ++k) {
+    const geometry::Pose& pose = count > 1
+                                     ? state.exposure_world_T_camera[static_cast<std::size_t>(k)]
+                                     : state.world_T_camera;
+    const detail::FrameParams fp =
+        detail::make_frame(wd, pose.linear(), pose.translation(), state.exposure);
+    cv::Mat compact =
+        detail::scratch_image(0, 1, std::max<int>(8, static_cast<int>(m.rays.x.size())), CV_8UC4);
+    if (m.rays.count > 0)
+      detail::shade_bgrx_fn()(detail::make_kernel_input(wd, fp), detail::arrays(m.rays),
+                              compact.ptr<std::uint32_t>());
+    const std::uint8_t* src = compact.data;
+    for (const Span& s : m.outside)
+      std::memset(pre.ptr<std::uint8_t>(s.row) + 3 * s.u0, 0, 3 * s.len);
+    for (const Run& r : m.runs) {
+      std::uint8_t* dst = pre.ptr<std::uint8_t>(r.row) + 3 * r.u0;
+      const std::uint8_t* s = src + 4 * r.offset;
+      for (int k2 = 0; k2 < r.len; ++k2) {
+        dst[3 * k2] = s[4 * k2];
+        dst[3 * k2 + 1] = s[4 * k2 + 1];
+        dst[3 * k2 + 2] = s[4 * k2 + 2];
+      }
     }
-  }
-  const float e = static_cast<float>(state.exposure);
-  for (const Fixed& f : m.fixed) {
-    std::uint8_t* p = pre.data + 3 * f.index;
-    p[0] = cv::saturate_cast<std::uint8_t>(f.b * e);
-    p[1] = cv::saturate_cast<std::uint8_t>(f.g * e);
-    p[2] = cv::saturate_cast<std::uint8_t>(f.r * e);
+    const float e = static_cast<float>(state.exposure);
+    for (const Fixed& f : m.fixed) {
+      std::uint8_t* p = pre.data + 3 * f.index;
+      p[0] = cv::saturate_cast<std::uint8_t>(f.b * e);
+      p[1] = cv::saturate_cast<std::uint8_t>(f.g * e);
+      p[2] = cv::saturate_cast<std::uint8_t>(f.r * e);
+    }
+    if (count > 1) detail::average_into(sum, pre, k, count);
   }
   detail::apply_sensor(pre, out, state);
   for (const Span& s : m.outside)

@@ -57,14 +57,28 @@ void PinholeRenderer::render(const RenderState& state, cv::Mat& out) const {
   const int w = m.camera.width;
   const int h = m.camera.height;
   const detail::WorldData& wd = m.world.data();
-  const detail::FrameParams fp = detail::make_frame(
-      wd, state.world_T_camera.linear(), state.world_T_camera.translation(), state.exposure);
-  cv::Mat bgrx = detail::scratch_image(0, 1, static_cast<int>(m.rays.x.size()), CV_8UC4);
-  detail::shade_bgrx_fn()(detail::make_kernel_input(wd, fp), detail::arrays(m.rays),
-                          bgrx.ptr<std::uint32_t>());
+  const std::size_t poses = state.exposure_world_T_camera.size();
+  const int count = poses >= 2 ? static_cast<int>(poses) : 1;
+  assert(count <= 256);
   cv::Mat pre = detail::scratch_image(1, h, w, CV_8UC3);
-  cv::cvtColor(cv::Mat(h, w, CV_8UC4, bgrx.data), pre, cv::COLOR_BGRA2BGR);
-  detail::draw_targets(pre, m.camera, m.rays, wd, state);
+  cv::Mat sum;
+  RenderState sub;
+  for (int k = 0; k < count; ++k) {
+    const RenderState* s = &state;
+    if (count > 1) {
+      if (k == 0) sub = state;
+      sub.world_T_camera = state.exposure_world_T_camera[static_cast<std::size_t>(k)];
+      s = &sub;
+    }
+    const detail::FrameParams fp = detail::make_frame(wd, s->world_T_camera.linear(),
+                                                      s->world_T_camera.translation(), s->exposure);
+    cv::Mat bgrx = detail::scratch_image(0, 1, static_cast<int>(m.rays.x.size()), CV_8UC4);
+    detail::shade_bgrx_fn()(detail::make_kernel_input(wd, fp), detail::arrays(m.rays),
+                            bgrx.ptr<std::uint32_t>());
+    cv::cvtColor(cv::Mat(h, w, CV_8UC4, bgrx.data), pre, cv::COLOR_BGRA2BGR);
+    detail::draw_targets(pre, m.camera, m.rays, wd, *s);
+    if (count > 1) detail::average_into(sum, pre, k, count);
+  }
   detail::apply_sensor(pre, out, state);
 }
 

@@ -4,6 +4,8 @@
 
 #include "geometry/frames.h"
 
+#include <opencv2/core/mat.hpp>
+
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +32,20 @@ struct RenderState {
   std::uint64_t noise_seed = 0;  ///< sensor noise is a pure function of this seed and the pixel
   double noise_sigma = 2.0;      ///< grey levels (per channel), 0..147; 0 = no noise
   double blur_sigma_px = 0.5;    ///< optics blur (Gaussian); 0 = none
+
+  // Camera effects (render/camera_effects.h); the defaults leave the image as above.
+  /// Motion blur: the camera's poses at the middles of N equal slices of the exposure. With two
+  /// or more the frame is the mean of the N renders (targets drawn in each), then the sensor
+  /// effects below; fewer: a still frame from world_T_camera.
+  std::vector<geometry::Pose> exposure_world_T_camera;
+  /// Per-pixel vignetting gain (CV_32FC1 of the image's size, render::vignetting_map); empty =
+  /// none. Applied to the clipped 8-bit image, before the optics blur.
+  cv::Mat vignetting;
+  /// Shot noise: variance shot_noise_gain * I (grey levels^2, I the pixel's grey level) on top of
+  /// noise_sigma^2; 0 = the signal-independent noise_sigma alone.
+  double shot_noise_gain = 0;
+  double offset = 0;     ///< black level added after the noise, grey levels (-64..64)
+  int jpeg_quality = 0;  ///< 1..100: a JPEG-like round trip last; 0 = none
 };
 
 }  // namespace vireo::render
