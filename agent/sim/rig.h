@@ -18,6 +18,7 @@
 #include "camera/pinhole.h"
 #include "geometry/frames.h"
 #include "render/omni_renderer.h"
+#include "sim/camera_effects.h"
 #include "sim/sensors.h"
 
 namespace vireo::sim {
@@ -43,6 +44,7 @@ struct CameraSpec {
   double exposure_variation = 0.04;  ///< auto-exposure wander (sigma of the gain)
   double exposure_tau_s = 2.0;
   double drop_probability = 0;  ///< chance that a frame is lost
+  CameraEffects effects;        ///< real-camera effects, all off by default
 
   int width() const { return model == CameraModel::omni ? omni.width : pinhole.width; }
   int height() const { return model == CameraModel::omni ? omni.height : pinhole.height; }

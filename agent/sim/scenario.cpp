@@ -1,5 +1,6 @@
 #include "sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -290,7 +291,85 @@ void scale_pinhole(camera::PinholeCamera& c, int w, int h) {
   c.height = h;
 }
 
-void parse_camera(Map c, CameraSpec& spec) {
+void parse_effects(Map& c, CameraSpec& spec, const std::vector<CameraSpec>& rig,
+                   std::size_t index) {
+  CameraEffects& fx = spec.effects;
+  fx.exposure_s = c.number_in("exposure_s", fx.exposure_s, 0, 0.1);
+  fx.gain = c.number_in("gain", fx.gain, 0.1, 10);
+  fx.offset = c.number_in("offset", fx.offset, -64, 64);
+  fx.shot_noise_gain = c.number_in("shot_noise_gain", fx.shot_noise_gain, 0, 4);
+  if (c.has("jpeg_quality")) {
+    const long q = c.integer("jpeg_quality");
+    if (q < 1 || q > 100) {
+      c.fail("jpeg_quality", "must be within 1..100, got " + std::to_string(q));
+    }
+    fx.jpeg_quality = static_cast<int>(q);
+  }
+  if (auto a = c.map_if("auto_exposure")) {
+    AutoExposureParams& p = fx.auto_exposure;
+    p.enabled = a->boolean("enabled", true);
+    p.target = a->number_in("target", p.target, 10, 245);
+    p.loop_gain = a->number_in("loop_gain", p.loop_gain, 0.01, 0.95);
+    const long d = a->integer("delay_frames", p.delay_frames);
+    if (d < 0 || d > 5) a->fail("delay_frames", "must be within 0..5, got " + std::to_string(d));
+    p.delay_frames = static_cast<int>(d);
+    p.min = a->number_in("min", p.min, 0.05, 1);
+    p.max = a->number_in("max", p.max, 1, 20);
+    a->finish();
+  }
+  if (auto w = c.map_if("exposure_swing")) {
+    fx.swing.amplitude = w->number_in("amplitude", fx.swing.amplitude, 0, 0.5);
+    fx.swing.period_s = w->number_in("period_s", fx.swing.period_s, 0, 3600);
+    w->finish();
+  }
+  if (auto v = c.map_if("vignetting")) {
+    const std::string model = v->text("model");
+    render::Vignetting& vg = fx.vignetting;
+    if (model == "cos4") {
+      if (spec.model != CameraModel::pinhole) {
+        v->fail("model",
+                "cos4 needs a pinhole camera (the lens angle of a mirror pixel is not "
+                "its ray's); use polynomial");
+      }
+      vg.model = render::Vignetting::Model::cos4;
+      vg.strength = v->number_in("strength", 1, 0, 1);
+    } else if (model == "polynomial") {
+      vg.model = render::Vignetting::Model::polynomial;
+      vg.k2 = v->number_in("k2", 0, -1, 1);
+      vg.k4 = v->number_in("k4", 0, -1, 1);
+      const double corner = 1 + vg.k2 + vg.k4;
+      if (!(corner >= 0.05 && corner <= 2)) {
+        std::ostringstream m;
+        m << "the gain at the corner, 1 + k2 + k4 = " << corner << ", must be within 0.05..2";
+        v->fail("k4", m.str());
+      }
+    } else if (model != "none") {
+      v->fail("model", "expected none, cos4 or polynomial, got '" + model + "'");
+    }
+    v->finish();
+  }
+  if (c.has("exposure_from")) {
+    const std::string from = c.text("exposure_from");
+    const auto it = std::find_if(rig.begin(), rig.begin() + static_cast<long>(index),
+                                 [&](const CameraSpec& o) { return o.name == from; });
+    if (it == rig.begin() + static_cast<long>(index)) {
+      c.fail("exposure_from", "expected a camera before this one in the rig, got '" + from + "'");
+    }
+    if (it->rate_hz != spec.rate_hz || !it->enabled) {
+      c.fail("exposure_from", "'" + from + "' must be enabled and run at this camera's rate");
+    }
+    if (!it->effects.exposure_from.empty()) {
+      c.fail("exposure_from", "'" + from + "' takes its exposure from another camera itself");
+    }
+    if (fx.auto_exposure.enabled || fx.swing.amplitude > 0) {
+      c.fail("exposure_from", "a camera that takes its exposure from '" + from +
+                                  "' has no auto_exposure or exposure_swing of its own");
+    }
+    fx.exposure_from = from;
+  }
+}
+
+void parse_camera(Map c, CameraSpec& spec, const std::vector<CameraSpec>& rig, std::size_t index) {
   spec.enabled = c.boolean("enabled", spec.enabled);
   spec.rate_hz = rate(c, "rate_hz", spec.rate_hz);
   spec.noise_sigma = c.number_in("noise_sigma", spec.noise_sigma, 0, 50);
@@ -339,14 +418,15 @@ void parse_camera(Map c, CameraSpec& spec) {
       spec.omni_opencv_convention = k == "opencv";
     }
   }
+  parse_effects(c, spec, rig, index);
   c.finish();
 }
 
 void parse_cameras(Map c, Scenario& s) {
   s.rig.stereo_baseline_m = c.number_in("stereo_baseline_m", s.rig.stereo_baseline_m, 0.01, 2);
   s.cameras = default_rig(s.rig, s.pantilt);
-  for (CameraSpec& spec : s.cameras) {
-    if (auto m = c.map_if(spec.name)) parse_camera(*m, spec);
+  for (std::size_t i = 0; i < s.cameras.size(); ++i) {
+    if (auto m = c.map_if(s.cameras[i].name)) parse_camera(*m, s.cameras[i], s.cameras, i);
   }
   c.finish();
 }

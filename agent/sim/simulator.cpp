@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/core.hpp>
+
 namespace vireo::sim {
 
 using geometry::Pose;
@@ -94,6 +96,20 @@ Simulator::Simulator(const Scenario& scenario, const SimulatorOptions& options)
     exposure_.emplace_back(c.exposure_variation, c.exposure_tau_s,
                            derive_seed(seed, kCameraSeedBase + 10 * i));
     drop_rng_.emplace_back(derive_seed(seed, kCameraSeedBase + 10 * i + 1));
+    auto_exposure_.emplace_back(c.effects.auto_exposure);
+    int source = static_cast<int>(i);
+    for (std::size_t j = 0; j < i; ++j) {
+      if (scenario_.cameras[j].name == c.effects.exposure_from) source = static_cast<int>(j);
+    }
+    exposure_source_.push_back(source);
+    exposure_control_.push_back(1.0);
+    cv::Mat vignetting;
+    if (options_.render && c.effects.vignetting.model != render::Vignetting::Model::none) {
+      vignetting = c.model == CameraModel::omni
+                       ? render::vignetting_map(c.omni, c.effects.vignetting)
+                       : render::vignetting_map(c.pinhole, c.effects.vignetting);
+    }
+    vignetting_.push_back(vignetting);
     if (c.enabled) streams_.push_back({K::camera, static_cast<int>(i), c.rate_hz});
   }
   history_.push_back({0, state_, pantilt_.pan_rad(), pantilt_.tilt_rad()});
@@ -209,6 +225,62 @@ Pose Simulator::world_T_camera(int i, std::int64_t stamp_ns) const {
   return world_T_body * c.body_T_sensor;
 }
 
+Pose Simulator::exposure_pose(int i, std::int64_t stamp_ns) const {
+  if (stamp_ns <= t_ns_) return world_T_camera(i, stamp_ns);
+  Snapshot s = history_.back();
+  const double dt = static_cast<double>(stamp_ns - s.t_ns) * 1e-9;
+  const Vec3 p = s.state.world_p_m + dt * s.state.world_v_mps;
+  const Vec3 turn = dt * s.state.body_w_radps;
+  geometry::Quat q = s.state.world_q_body.normalized();
+  if (turn.norm() > 0) q = q * geometry::Quat(Eigen::AngleAxisd(turn.norm(), turn.normalized()));
+  const geometry::Quat vib(vibration_.rotation(static_cast<double>(stamp_ns) * 1e-9));
+  q = (q * vib).normalized();
+  Pose world_T_body = Pose::Identity();
+  world_T_body.translate(p);
+  world_T_body.rotate(q.toRotationMatrix());
+  const CameraSpec& c = scenario_.cameras[i];
+  if (c.on_pantilt) {
+    return world_T_body * pantilt_body_T_camera(scenario_.pantilt, s.pan_rad, s.tilt_rad);
+  }
+  return world_T_body * c.body_T_sensor;
+}
+
+void Simulator::set_camera_effects(const CameraSpec& spec, int i, std::int64_t stamp,
+                                   std::uint64_t n, render::RenderState& rs) {
+  const CameraEffects& fx = spec.effects;
+  const int src = exposure_source_[i];
+  if (src == i) {
+    const double t = static_cast<double>(stamp) * 1e-9;
+    exposure_control_[i] =
+        auto_exposure_[i].exposure() *
+        swing_gain(fx.swing, derive_seed(options_.seed, kCameraSeedBase + 10 * i + 3), n, t);
+  }
+  rs.exposure = rs.exposure * exposure_control_[src] * fx.gain;
+  rs.vignetting = vignetting_[i];
+  rs.shot_noise_gain = fx.shot_noise_gain;
+  rs.offset = fx.offset;
+  rs.jpeg_quality = fx.jpeg_quality;
+  if (fx.exposure_s > 0) {
+    // Motion blur: the exposure is centred on the stamp; N sub-frames at the middles of N equal
+    // slices, N from the largest image motion between its start and end (spacing <= 0.5 px).
+    const auto at = [&](double f) {
+      Pose p = exposure_pose(i, stamp + std::llround(f * fx.exposure_s * 1e9));
+      if (p.translation().z() > -0.02) p.translation().z() = -0.02;
+      return p;
+    };
+    const Pose a = at(-0.5), b = at(0.5);
+    const double motion_px = spec.model == CameraModel::omni
+                                 ? image_motion_px(spec.omni, spec.omni_rig.centre_radius_px,
+                                                   spec.omni_rig.rim_radius_px, a, b)
+                                 : image_motion_px(spec.pinhole, a, b);
+    const int count = motion_blur_samples(motion_px);
+    if (count >= 2) {
+      for (int k = 0; k < count; ++k)
+        rs.exposure_world_T_camera.push_back(at((k + 0.5) / count - 0.5));
+    }
+  }
+}
+
 std::vector<TargetState> Simulator::targets_at(std::int64_t stamp_ns) const {
   return targets_.at(static_cast<double>(stamp_ns) * 1e-9);
 }
@@ -261,10 +333,15 @@ Event Simulator::make(Stream& st) {
     rs.noise_seed = derive_seed(derive_seed(options_.seed, kCameraSeedBase + 10 * i + 2), st.n);
     rs.noise_sigma = spec.noise_sigma;
     rs.blur_sigma_px = spec.blur_sigma_px;
+    set_camera_effects(spec, i, stamp, st.n, rs);
     if (omni_[i]) {
       f.image = omni_[i]->render(rs);
     } else if (pinhole_[i]) {
       f.image = pinhole_[i]->render(rs);
+    }
+    if (spec.effects.auto_exposure.enabled && !f.image.empty()) {
+      const cv::Scalar m = omni_[i] ? cv::mean(f.image, omni_[i]->mask()) : cv::mean(f.image);
+      auto_exposure_[i].measured((m[0] + m[1] + m[2]) / 3);
     }
   }
   return f;

@@ -25,6 +25,7 @@
 #include "render/omni_renderer.h"
 #include "render/pinhole_renderer.h"
 #include "render/world.h"
+#include "sim/camera_effects.h"
 #include "sim/environment.h"
 #include "sim/pilot.h"
 #include "sim/samples.h"
@@ -115,6 +116,12 @@ class Simulator {
   StateSample rigid_sample(const Snapshot& s) const;
   Event make(Stream& st);
   static std::int64_t stamp_of(double rate_hz, std::uint64_t n);
+  /// world_T_camera at any instant from the window's start up to half an exposure past now_ns()
+  /// (beyond now: the last physics state moved on at its velocity and body rates, vibration
+  /// exact), for motion blur.
+  geometry::Pose exposure_pose(int camera_index, std::int64_t stamp_ns) const;
+  void set_camera_effects(const CameraSpec& spec, int i, std::int64_t stamp, std::uint64_t n,
+                          render::RenderState& rs);
 
   Scenario scenario_;
   SimulatorOptions options_;
@@ -141,6 +148,11 @@ class Simulator {
   std::vector<Stream> streams_;
   std::vector<GaussMarkov> exposure_;
   std::vector<Rng> drop_rng_;
+  // Camera effects (sim/camera_effects.h), per camera.
+  std::vector<AutoExposure> auto_exposure_;
+  std::vector<int> exposure_source_;      ///< the camera whose AE and swing it takes (itself)
+  std::vector<double> exposure_control_;  ///< AE x swing of its latest frame
+  std::vector<cv::Mat> vignetting_;
   std::int64_t last_onboard_ns_ = 0;
   std::int64_t last_gps_ns_ = 0;
 };

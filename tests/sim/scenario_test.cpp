@@ -178,6 +178,39 @@ INSTANTIATE_TEST_SUITE_P(
             "t.yaml:2: field 'cameras.cam_omni.convention': expected vireo or opencv, got "
             "'kalibr'"},
         Bad{"seed: -4\n", "t.yaml:1: field 'seed': must be >= 0"},
+        // Camera effects (docs/simulator.md, "Camera effects").
+        Bad{"cameras:\n  cam_right: {gain: 20}\n",
+            "t.yaml:2: field 'cameras.cam_right.gain': must be within 0.1..10, got 20"},
+        Bad{"cameras:\n  cam_left:\n    exposure_swing: {amplitude: 0.7}\n",
+            "t.yaml:3: field 'cameras.cam_left.exposure_swing.amplitude': must be within 0..0.5, "
+            "got 0.7"},
+        Bad{"cameras:\n  cam_left:\n    exposure_s: 0.5\n",
+            "t.yaml:3: field 'cameras.cam_left.exposure_s': must be within 0..0.1, got 0.5"},
+        Bad{"cameras:\n  cam_left:\n    auto_exposure: {target: 300}\n",
+            "t.yaml:3: field 'cameras.cam_left.auto_exposure.target': must be within 10..245, "
+            "got 300"},
+        Bad{"cameras:\n  cam_left:\n    auto_exposure: {target: 100, gian: 0.5}\n",
+            "t.yaml:3: field 'cameras.cam_left.auto_exposure.gian': unknown field"},
+        Bad{"cameras:\n  cam_left:\n    jpeg_quality: 0\n",
+            "t.yaml:3: field 'cameras.cam_left.jpeg_quality': must be within 1..100, got 0"},
+        Bad{"cameras:\n  cam_left:\n    shot_noise_gain: -1\n",
+            "t.yaml:3: field 'cameras.cam_left.shot_noise_gain': must be within 0..4, got -1"},
+        Bad{"cameras:\n  cam_left:\n    vignetting: {model: cos2}\n",
+            "t.yaml:3: field 'cameras.cam_left.vignetting.model': expected none, cos4 or "
+            "polynomial, got 'cos2'"},
+        Bad{"cameras:\n  cam_omni:\n    vignetting: {model: cos4}\n",
+            "t.yaml:3: field 'cameras.cam_omni.vignetting.model': cos4 needs a pinhole camera "
+            "(the lens angle of a mirror pixel is not its ray's); use polynomial"},
+        Bad{"cameras:\n  cam_left:\n    vignetting: {model: polynomial, k2: -0.9, k4: -0.2}\n",
+            "t.yaml:3: field 'cameras.cam_left.vignetting.k4': the gain at the corner, 1 + k2 + "
+            "k4 = -0.1, must be within 0.05..2"},
+        Bad{"cameras:\n  cam_left:\n    exposure_from: cam_right\n",
+            "t.yaml:3: field 'cameras.cam_left.exposure_from': expected a camera before this one "
+            "in the rig, got 'cam_right'"},
+        Bad{"cameras:\n  cam_right:\n    exposure_from: cam_left\n    exposure_swing: "
+            "{amplitude: 0.1}\n",
+            "t.yaml:3: field 'cameras.cam_right.exposure_from': a camera that takes its exposure "
+            "from 'cam_left' has no auto_exposure or exposure_swing of its own"},
         Bad{"- just\n- a list\n", "t.yaml:1: expected a mapping, got a list"}));
 
 TEST(Scenario, SyntaxErrorsNameTheLine) {
