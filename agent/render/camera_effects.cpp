@@ -115,6 +115,13 @@ std::array<double, 64> scaled_table(const std::array<int, 64>& base, int quality
   return q;
 }
 
+/// Round to nearest, ties to even (as std::nearbyint in the default mode), without a libm call:
+/// adding and removing 1.5 * 2^52 leaves the integer part (|x| < 2^51; exact IEEE arithmetic).
+inline double round_even(double x) {
+  constexpr double k = 6755399441055744.0;
+  return (x + k) - k;
+}
+
 struct Dct {
   double c[8][8];  ///< c[k][n] = a(k) cos((2n + 1) k pi / 16), orthonormal
   Dct() {
@@ -144,7 +151,7 @@ void code_plane(std::vector<double>& p, int w, int h, const std::array<double, 6
           double s = 0;
           for (int n = 0; n < 8; ++n) s += dct.c[k][n] * tmp[n][x];
           const double qq = q[static_cast<std::size_t>(k * 8 + x)];
-          blk[k][x] = std::nearbyint(s / qq) * qq;
+          blk[k][x] = round_even(s / qq) * qq;
         }
       for (int y = 0; y < 8; ++y)  // inverse: columns
         for (int x = 0; x < 8; ++x) {
@@ -156,7 +163,7 @@ void code_plane(std::vector<double>& p, int w, int h, const std::array<double, 6
         for (int x = 0; x < 8; ++x) {
           double s = 0;
           for (int k = 0; k < 8; ++k) s += dct.c[k][x] * tmp[y][k];
-          p[(by + y) * w + bx + x] = std::clamp(std::nearbyint(s + 128), 0.0, 255.0);
+          p[(by + y) * w + bx + x] = std::clamp(round_even(s + 128), 0.0, 255.0);
         }
     }
   }
@@ -169,7 +176,11 @@ void jpeg_round_trip(const cv::Mat& bgr, cv::Mat& out, int quality) {
   const int w = bgr.cols, h = bgr.rows;
   const int W = (w + 15) / 16 * 16, H = (h + 15) / 16 * 16;  // whole 4:2:0 MCUs
   const int cw = W / 2, ch = H / 2;
-  std::vector<double> Y(static_cast<std::size_t>(W) * H), Cb(Y.size()), Cr(Y.size());
+  // Per-thread planes, grown and never shrunk: no allocation (and no page faults) per frame.
+  thread_local std::vector<double> Y, Cb, Cr, sb, sr;
+  Y.resize(static_cast<std::size_t>(W) * H);
+  Cb.resize(Y.size());
+  Cr.resize(Y.size());
   for (int y = 0; y < H; ++y) {
     const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(std::min(y, h - 1));
     for (int x = 0; x < W; ++x) {
@@ -181,14 +192,15 @@ void jpeg_round_trip(const cv::Mat& bgr, cv::Mat& out, int quality) {
       Cr[i] = 0.5 * r - 0.418688 * g - 0.081312 * b + 128;
     }
   }
-  std::vector<double> sb(static_cast<std::size_t>(cw) * ch), sr(sb.size());
+  sb.resize(static_cast<std::size_t>(cw) * ch);
+  sr.resize(sb.size());
   for (int y = 0; y < ch; ++y)
     for (int x = 0; x < cw; ++x) {
       const std::size_t a = static_cast<std::size_t>(2 * y) * W + 2 * x;
-      sb[y * cw + x] = std::nearbyint((Cb[a] + Cb[a + 1] + Cb[a + W] + Cb[a + W + 1]) / 4);
-      sr[y * cw + x] = std::nearbyint((Cr[a] + Cr[a + 1] + Cr[a + W] + Cr[a + W + 1]) / 4);
+      sb[y * cw + x] = round_even((Cb[a] + Cb[a + 1] + Cb[a + W] + Cb[a + W + 1]) / 4);
+      sr[y * cw + x] = round_even((Cr[a] + Cr[a + 1] + Cr[a + W] + Cr[a + W + 1]) / 4);
     }
-  for (double& v : Y) v = std::nearbyint(v);
+  for (double& v : Y) v = round_even(v);
   code_plane(Y, W, H, scaled_table(kLuma, quality));
   const auto qc = scaled_table(kChroma, quality);
   code_plane(sb, cw, ch, qc);
@@ -207,7 +219,7 @@ void jpeg_round_trip(const cv::Mat& bgr, cv::Mat& out, int quality) {
       const double yy = Y[static_cast<std::size_t>(y) * W + x];
       const double cb = up(sb, x, y) - 128, cr = up(sr, x, y) - 128;
       const auto px = [](double v) {
-        return static_cast<std::uint8_t>(std::clamp(std::nearbyint(v), 0.0, 255.0));
+        return static_cast<std::uint8_t>(std::clamp(round_even(v), 0.0, 255.0));
       };
       row[x] = {px(yy + 1.772 * cb), px(yy - 0.344136 * cb - 0.714136 * cr), px(yy + 1.402 * cr)};
     }
