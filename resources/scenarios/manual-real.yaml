@@ -40,9 +40,9 @@ targets:
     position_ned_m: [20, 0]
 
 cameras:
-  # Auto-exposure targets at each camera's mean at the nominal exposure (omni ring ~120, stereo
-  # ~40, tracking ~50): the loop holds the exposure near 1 and reacts to sky/ground changes with
-  # its lag and overshoot.
+  # Auto-exposure aims at mid-grey as a real camera's loop does: 100 for the pinholes (the ground
+  # is ~40-50 grey levels at the nominal exposure, so they run at ~2-2.5x), 120 for the omni ring
+  # (its mean at the nominal exposure: sky and ground); lag and overshoot on every change.
   cam_omni:
     rate_hz: 15
     exposure_s: 0.005
@@ -55,10 +55,10 @@ cameras:
   cam_left:
     rate_hz: 15
     exposure_s: 0.005
-    auto_exposure: {target: 40, loop_gain: 0.4, delay_frames: 1}
+    auto_exposure: {target: 100, loop_gain: 0.4, delay_frames: 1}
     exposure_swing: {amplitude: 0.25}
     vignetting: {model: cos4, strength: 0.5}
-    noise_sigma: 5.5
+    noise_sigma: 4
     shot_noise_gain: 0.2
   cam_right:
     rate_hz: 15
@@ -66,14 +66,14 @@ cameras:
     gain: 0.88
     exposure_s: 0.005
     vignetting: {model: cos4, strength: 0.5}
-    noise_sigma: 5.5
+    noise_sigma: 4
     shot_noise_gain: 0.2
   cam_track:
     rate_hz: 30
     exposure_s: 0.005
-    auto_exposure: {target: 50, loop_gain: 0.4, delay_frames: 1}
+    auto_exposure: {target: 100, loop_gain: 0.4, delay_frames: 1}
     exposure_swing: {amplitude: 0.25}
     vignetting: {model: cos4, strength: 0.5}
-    noise_sigma: 5.5
+    noise_sigma: 4
     shot_noise_gain: 0.2
     jpeg_quality: 85

@@ -2,7 +2,7 @@
 # auto-exposure with its lag and overshoot plus swings of up to +-25 % from frame to frame (shared
 # by the pair, as a hardware-synchronised pair shares them), motion blur from the camera's own
 # motion over a 5 ms exposure (up to 2.4 px on the low legs), vignetting, sensor noise of
-# sigma ~6 grey levels at the frames' mean (read 5.5 plus shot), and a right camera 12 % darker
+# sigma 6 grey levels at the frames' mean of 100 (read 4 plus shot), and a right camera 12 % darker
 # than the left. Format and models: docs/simulator.md, "Camera effects".
 name: stereo-survey-real
 description: stereo-survey under real camera conditions (auto-exposure and swings, motion blur, vignetting, noise, right camera 12 % darker)
@@ -39,18 +39,18 @@ cameras:
   cam_left:
     rate_hz: 15
     exposure_s: 0.005                # motion blur over the exposure (up to 2.4 px)
-    # The ground's mean is ~31 grey levels at the nominal exposure: a target of 40 keeps the
-    # exposure near the clean survey's while the loop works (lag, 6 % overshoot) on every climb.
-    auto_exposure: {target: 40, loop_gain: 0.4, delay_frames: 1}
+    # Mid-grey, as a real camera's loop aims: the ground is ~31 grey levels at the nominal
+    # exposure, so the loop runs at ~3x (lag and a 6 % overshoot on every change of scene).
+    auto_exposure: {target: 100, loop_gain: 0.4, delay_frames: 1}
     exposure_swing: {amplitude: 0.25}  # each frame within +-25 % of the loop's exposure
     vignetting: {model: cos4, strength: 0.5}
-    noise_sigma: 5.5                 # read noise, grey levels
-    shot_noise_gain: 0.2             # shot noise: variance 0.2 x grey level (sigma 6.1 at 35)
+    noise_sigma: 4                   # read noise, grey levels
+    shot_noise_gain: 0.2             # shot noise: variance 0.2 x grey level (sigma 6 at 100)
   cam_right:
     rate_hz: 15
     exposure_from: cam_left          # the pair shares exposure and swings
     gain: 0.88                       # 12 % darker than the left
     exposure_s: 0.005
     vignetting: {model: cos4, strength: 0.5}
-    noise_sigma: 5.5
+    noise_sigma: 4
     shot_noise_gain: 0.2
