@@ -214,7 +214,7 @@ TEST(CameraEffectsSim, RightCameraDiffersByItsGainEvenUnderSharedAutoExposureAnd
 }
 
 TEST(CameraEffectsSim, MotionBlurSamplesFollowTheImageMotion) {
-  const camera::PinholeCamera cam = pinhole_from_fov(320, 240, geometry::rad(60));
+  const camera::PinholeCamera cam = camera::pinhole_from_fov(320, 240, geometry::rad(60));
   geometry::Pose a = geometry::Pose::Identity(), b = geometry::Pose::Identity();
   a.translation() = geometry::Vec3(0, 0, -4);
   b.translation() = geometry::Vec3(0.02, 0, -4);  // 2 cm along camera x at 4 m
