@@ -49,7 +49,7 @@ endforeach()
 # The flight log reader (issue 17).
 vireo_fuzz_target(vireo-fuzz-mcap mcap_fuzz.cpp DEPS vireo::flightlog)
 add_executable(vireo-fuzz-file-seeds make_file_seeds.cpp)
-target_link_libraries(vireo-fuzz-file-seeds PRIVATE vireo_options vireo::io vireo::fuzzy_io
+target_link_libraries(vireo-fuzz-file-seeds PRIVATE vireo_options vireo::io vireo::sim vireo::fuzzy_io
                                                     vireo::flightlog)
 target_compile_definitions(vireo-fuzz-file-seeds PRIVATE
   VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"
