@@ -19,9 +19,10 @@ namespace vireo::runtime {
 using namespace vireo::protocol;
 using link::steady_now_ns;
 
-Agent::Agent(AgentOptions options, std::optional<Key> key)
+Agent::Agent(AgentOptions options, std::optional<Key> key, SourceDecorator decorate)
     : options_(std::move(options)),
       key_(key),
+      decorate_(std::move(decorate)),
       signals_(io_, SIGINT, SIGTERM),
       duration_timer_(io_),
       loops_(
@@ -81,6 +82,14 @@ int Agent::run() {
       return 2;
     }
     factory = std::move(*f);
+    if (decorate_) {
+      factory = [inner = std::move(*factory), decorate = decorate_]()
+          -> base::Result<std::unique_ptr<sensor::FrameSource>, std::string> {
+        auto source = inner();
+        if (!source) return source;
+        return decorate(std::move(*source));
+      };
+    }
     source_times_duration = options_.source.rfind("v4l2:", 0) != 0;
   }
   // The controllers too: the agent never starts with a controller it could not run.

@@ -21,6 +21,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,8 +41,13 @@ namespace vireo::runtime {
 
 class Agent {
  public:
+  /// Wraps the source the agent opened before its events reach the funnels; for tests that
+  /// watch a flight as the loops see it (e.g. the simulator's truth at each frame).
+  using SourceDecorator =
+      std::function<std::unique_ptr<sensor::FrameSource>(std::unique_ptr<sensor::FrameSource>)>;
+
   /// `key` is required unless options.no_link.
-  Agent(AgentOptions options, std::optional<protocol::Key> key);
+  Agent(AgentOptions options, std::optional<protocol::Key> key, SourceDecorator decorate = {});
   ~Agent();
 
   /// Runs until a signal, the duration, or request_stop(). Returns the process exit code.
@@ -73,6 +79,7 @@ class Agent {
 
   AgentOptions options_;
   std::optional<protocol::Key> key_;
+  SourceDecorator decorate_;
   boost::asio::io_context io_;
   boost::asio::signal_set signals_;
   boost::asio::steady_timer duration_timer_;

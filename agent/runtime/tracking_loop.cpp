@@ -115,7 +115,7 @@ void TrackingLoop::on_frame(const sensor::Frame& frame) {
   const double pan = pantilt_cmd_[0], tilt = pantilt_cmd_[1];
   // The platform's report at this frame, for the servoing's latency compensation: only where
   // our commands move the platform (a recorded flight's platform did what its pilot did).
-  const bool reported = pantilt_reported_ && actuators_ != nullptr;
+  const bool reported = pantilt_reported_ && actuators_ != nullptr && config_.latency_compensation;
   if (first_stamp_ns_ < 0) first_stamp_ns_ = frame.stamp_ns;
   bool scripted = false;
   if (config_.select && !scripted_done_ &&
@@ -231,6 +231,7 @@ void TrackingLoop::process(const sensor::Frame& frame, double vehicle_yaw_rad, d
     t.tilt_cmd = tilt_cmd;
   }
   row(frame, r, t);
+  if (config_.observe) config_.observe(frame, r, t);
   if (!publish_) return;
   protocol::TrackingState m;
   m.stamp_ns = frame.stamp_ns;

@@ -41,10 +41,20 @@
 namespace vireo::runtime {
 
 struct TrackingLoopConfig {
+  /// What each frame gave: the frame as tracked, the tracker's answer and the servoing's tick
+  /// (commands as sent). Called on the loop's worker after the frame's row and message; for
+  /// closed-loop tests against truth and, later, the flight logger. Must not call back.
+  using Observe = std::function<void(const sensor::Frame&, const tracking::TrackResult&,
+                                     const control::ServoTick&)>;
+
   bool lockstep = false;
   std::optional<std::filesystem::path> estimates_dir;
   std::optional<ScriptedSelect> select;  ///< --select (this camera's)
   bool heading_control = false;          ///< --heading-control: the operator's switch at start
+  /// The servoing's latency compensation where the source reports the platform's commands
+  /// (control/servoing.h); off only to show what it buys (tests/closed_loop).
+  bool latency_compensation = true;
+  Observe observe;  ///< optional
 };
 
 class TrackingLoop {

@@ -45,3 +45,9 @@ vireo_test(vireo-test-agent-lossy-soak SOURCES lossy_soak_test.cpp
            LABELS integration TIMEOUT 270)
 target_compile_definitions(vireo-test-agent-lossy-soak
   PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")
+
+# Issue 15: the whole agent's tracked centre against the target's true projection (in-process,
+# the simulator's truth watched at each frame), with the closed-loop harness's true projection
+# (tests/closed_loop, a target defined after this folder).
+vireo_test(vireo-test-agent-tracking-accuracy SOURCES tracking_accuracy_test.cpp
+           DEPS vireo::runtime vireo::sim vireo_closed_loop LABELS integration)

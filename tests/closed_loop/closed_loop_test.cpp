@@ -134,7 +134,7 @@ TEST(ClosedLoop, DeselectHoldsAndReselectRelocks) {
   double released_s = -1, relocked_s = -1, max_step_cnt = 0;
   const FrameRecord* prev = nullptr;
   for (const FrameRecord& f : r.frames) {
-    if (f.t_s < 5 && f.selected) before = &f;
+    if (f.selected && released_s < 0) before = &f;  // the loop's last command before release
     if (!f.selected && f.t_s >= 5 && f.t_s < 8) {
       if (released_s < 0) released_s = f.t_s;
       ASSERT_NE(before, nullptr);

@@ -6,14 +6,14 @@
 #include <fstream>
 #include <iomanip>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
 #include <opencv2/imgproc.hpp>
 
 #include "control/controller_set.h"
 #include "geometry/frames.h"
-#include "io/sources.h"
-#include "runtime/servo_geometry.h"
+#include "runtime/tracking_loop.h"
 #include "sim/simulator.h"
 #include "sim/source.h"
 
@@ -23,39 +23,6 @@ namespace {
 // Target extents (agent/render/targets.cpp): the mark is a 1.2 m pad, the van 5 x 2 x 2 m.
 constexpr double kMarkHalf_m = 0.6;
 constexpr double kVanHalfLength_m = 2.5, kVanHalfWidth_m = 1.0, kVanHeight_m = 2.0;
-
-struct Projection {
-  cv::Point2d centre_px;
-  cv::Rect2d box_px;  ///< bounding box of the target's corners
-};
-
-// The first target's true projection in a frame rendered from `world_T_camera`.
-std::optional<Projection> project(const sim::TargetState& t, const camera::PinholeCamera& cam,
-                                  const geometry::Pose& world_T_camera) {
-  const bool van = t.kind == sim::TargetKind::van;
-  const double hl = van ? kVanHalfLength_m : kMarkHalf_m, hw = van ? kVanHalfWidth_m : kMarkHalf_m;
-  const double h = van ? kVanHeight_m : 0.0;
-  const geometry::Pose camera_T_world = world_T_camera.inverse();
-  const auto c = cam.project(camera_T_world * (t.world_p_m + geometry::Vec3(0, 0, -h / 2)));
-  if (!c) return std::nullopt;
-  Projection p;
-  p.centre_px = {c->x(), c->y()};
-  const double cy = std::cos(t.yaw_rad), sy = std::sin(t.yaw_rad);
-  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
-  for (int k = 0; k < 8; ++k) {
-    const double a = (k & 1 ? 1 : -1) * hl, b = (k & 2 ? 1 : -1) * hw;
-    const geometry::Vec3 w =
-        t.world_p_m + geometry::Vec3(a * cy - b * sy, a * sy + b * cy, k & 4 ? -h : 0.0);
-    const auto q = cam.project(camera_T_world * w);
-    if (!q) return std::nullopt;
-    u0 = std::min(u0, q->x());
-    v0 = std::min(v0, q->y());
-    u1 = std::max(u1, q->x());
-    v1 = std::max(v1, q->y());
-  }
-  p.box_px = {u0, v0, u1 - u0 + 1, v1 - v0 + 1};
-  return p;
-}
 
 cv::Rect2d grown(const cv::Rect2d& b, double scale, double min_px) {
   const double w = std::max(b.width * scale, min_px), h = std::max(b.height * scale, min_px);
@@ -107,7 +74,86 @@ struct ServoAccumulator {
   }
 };
 
+// The platform's commands on their way. The loop's commands of one frame reach the simulator
+// `delay_frames` frames later (a loaded computer); 0 passes them on before the next frame, as
+// the agent's lock-step does.
+class DelayedActuators : public sensor::Actuators {
+ public:
+  DelayedActuators(sensor::Actuators& platform, int delay_frames)
+      : platform_(platform), delay_frames_(std::max(0, delay_frames)) {}
+
+  void command_pantilt(double pan_cmd, double tilt_cmd) override {
+    std::lock_guard lock(mutex_);
+    frame_.pantilt = {pan_cmd, tilt_cmd};
+  }
+  void command_heading(double yaw_rad) override {
+    std::lock_guard lock(mutex_);
+    frame_.heading = std::optional<double>(yaw_rad);
+  }
+  void release_heading() override {
+    std::lock_guard lock(mutex_);
+    frame_.heading = std::optional<double>();
+  }
+
+  /// After each frame: its commands join the queue, and those due go to the platform.
+  void end_frame() {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(frame_);
+    frame_ = {};
+    if (static_cast<int>(queue_.size()) <= delay_frames_) return;
+    const Commands& due = queue_.front();
+    if (due.pantilt) platform_.command_pantilt(due.pantilt->first, due.pantilt->second);
+    if (due.heading) {
+      if (*due.heading) {
+        platform_.command_heading(**due.heading);
+      } else {
+        platform_.release_heading();
+      }
+    }
+    queue_.pop_front();
+  }
+
+ private:
+  struct Commands {
+    std::optional<std::pair<double, double>> pantilt;
+    std::optional<std::optional<double>> heading;  ///< set: hold (value) or release (nullopt)
+  };
+  sensor::Actuators& platform_;
+  int delay_frames_;
+  std::mutex mutex_;
+  Commands frame_;
+  std::deque<Commands> queue_;
+};
+
 }  // namespace
+
+std::optional<TrueProjection> true_projection(const sim::TargetState& t,
+                                              const camera::PinholeCamera& cam,
+                                              const geometry::Pose& world_T_camera) {
+  const bool van = t.kind == sim::TargetKind::van;
+  const double hl = van ? kVanHalfLength_m : kMarkHalf_m, hw = van ? kVanHalfWidth_m : kMarkHalf_m;
+  const double h = van ? kVanHeight_m : 0.0;
+  const geometry::Pose camera_T_world = world_T_camera.inverse();
+  const auto c = cam.project(camera_T_world * (t.world_p_m + geometry::Vec3(0, 0, -h / 2)));
+  if (!c) return std::nullopt;
+  TrueProjection p;
+  p.centre_px = {c->x(), c->y()};
+  const double cy = std::cos(t.yaw_rad), sy = std::sin(t.yaw_rad);
+  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+  for (int k = 0; k < 8; ++k) {
+    const double a = (k & 1 ? 1 : -1) * hl, b = (k & 2 ? 1 : -1) * hw;
+    const geometry::Vec3 w =
+        t.world_p_m + geometry::Vec3(a * cy - b * sy, a * sy + b * cy, k & 4 ? -h : 0.0);
+    const auto q = cam.project(camera_T_world * w);
+    if (!q) return std::nullopt;
+    u0 = std::min(u0, q->x());
+    v0 = std::min(v0, q->y());
+    u1 = std::max(u1, q->x());
+    v1 = std::max(v1, q->y());
+  }
+  p.box_px = {u0, v0, u1 - u0 + 1, v1 - v0 + 1};
+  return p;
+}
 
 AxisStats axis_stats(const std::vector<double>& v) {
   AxisStats s;
@@ -196,7 +242,7 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
   RunResult out;
   out.scenario = scenario.name;
   sim::Scenario sc = scenario;
-  int track = -1;
+  int track = -1;  // into sc.cameras (the simulator's index)
   for (std::size_t i = 0; i < sc.cameras.size(); ++i) {
     sc.cameras[i].enabled = sc.cameras[i].name == "cam_track";  // render only that one
     if (sc.cameras[i].enabled) track = static_cast<int>(i);
@@ -222,59 +268,85 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
   sim::SimulatorOptions options;
   options.seed = config.seed ? config.seed : sc.seed;
   options.duration_s = config.duration_s;
-  sim::Simulator sim(sc, options);
+  sim::SimulatorSource source(sc, options);
+  const sensor::CameraInfo& info = source.cameras().front();  // the only one enabled
   const camera::PinholeCamera& cam = sc.cameras[static_cast<std::size_t>(track)].pinhole;
+  DelayedActuators actuators(*source.actuators(), config.latency_frames);
 
-  tracking::FrameRing ring;
-  tracking::Tracker tracker(config.tracker);
-  std::unique_ptr<control::Servoing> servo;
-  double onboard_yaw_rad = sc.start_yaw_rad;
-  double pantilt_cmd[2] = {sc.pantilt.initial_pan_cmd, sc.pantilt.initial_tilt_cmd};
-  double pantilt_rad[2] = {0, 0};
-  bool heading_commanded = false;
+  // The agent's tracking loop as vireo-agent makes it for this camera, in lock-step; the
+  // harness only plays the operator and watches.
+  FrameRecord rec;
+  runtime::TrackingLoopConfig loop_config;
+  loop_config.lockstep = true;
+  loop_config.heading_control = config.heading_enabled;
+  loop_config.latency_compensation = config.compensate_latency;
+  loop_config.observe = [&rec](const sensor::Frame&, const tracking::TrackResult& r,
+                               const control::ServoTick& t) {
+    rec.state = r.state;
+    rec.selected = r.state != tracking::TrackState::idle;
+    rec.features = r.features;
+    rec.match_score = r.match_score;
+    rec.tick = t;
+    if (r.valid()) {
+      rec.trk_u_px = r.centre_px.x;
+      rec.trk_v_px = r.centre_px.y;
+    }
+  };
+  auto loop = runtime::TrackingLoop::create(info, **controllers, &actuators, std::move(loop_config),
+                                            nullptr, [](const std::string&) {});
+  if (!loop.ok()) {
+    out.error = "tracking loop: " + loop.error();
+    return out;
+  }
+  runtime::TrackingLoop& tracking_loop = **loop;
+  if (!tracking_loop.servoing()) {
+    out.error = "cam_track is not servoed: " + tracking_loop.no_servo_reason();
+    return out;
+  }
+
   bool selected_once = false, released = false, reselected = false;
   std::int64_t first_ns = -1;
-  cv::Mat image;
-  std::deque<control::ServoTick> pending;  // commands on their way to the platform
-
-  auto select = [&](const Projection& p, const tracking::RingFrame& f) {
-    const tracking::Selection s =
-        tracker.select(ring, grown(p.box_px, config.box_scale, config.min_box_px), f.frame_id);
-    if (!s.accepted) return "rejected: " + s.reason;
-    // The platform's geometry from the camera as the simulator source describes it, as the
-    // agent's tracking loop takes it.
-    const auto geometry = runtime::servo_config(
-        sim::camera_info(sc.cameras[static_cast<std::size_t>(track)], sc.pantilt, cv::Mat()));
-    if (!geometry) return "rejected: " + geometry.error();
-    control::ServoConfig cfg = *geometry;
-    cfg.heading_enabled = config.heading_enabled;
-    servo = std::make_unique<control::Servoing>(**controllers, cfg, pantilt_cmd[0], pantilt_cmd[1]);
-    return "accepted: " + std::to_string(s.features) + " features";
+  double pan_rad = 0, tilt_rad = 0;
+  // The operator's selection, as the ground station sends it: a box on a frame the loop has.
+  auto select = [&](const TrueProjection& p, const sensor::Frame& f) {
+    protocol::SelectTemplate msg;
+    msg.camera = info.name;
+    msg.frame_sequence = f.sequence;
+    msg.stamp_ns = f.stamp_ns;
+    const cv::Rect2d box = grown(p.box_px, config.box_scale, config.min_box_px);
+    msg.x_px = static_cast<float>(box.x);
+    msg.y_px = static_cast<float>(box.y);
+    msg.width_px = static_cast<float>(box.width);
+    msg.height_px = static_cast<float>(box.height);
+    const std::string why = tracking_loop.select(msg);
+    return why.empty() ? std::string("accepted") : "rejected: " + why;
   };
 
-  while (auto e = sim.next()) {
+  while (auto e = source.next()) {
     if (const auto* o = std::get_if<sensor::OnboardSample>(&*e)) {
-      onboard_yaw_rad = geometry::euler_from_rotation(o->world_q_body.toRotationMatrix()).yaw_rad;
+      tracking_loop.on_onboard(*o);
       continue;
     }
     if (const auto* p = std::get_if<sensor::PanTiltSample>(&*e)) {
-      pantilt_cmd[0] = p->pan_cmd;
-      pantilt_cmd[1] = p->tilt_cmd;
-      pantilt_rad[0] = p->pan_rad;
-      pantilt_rad[1] = p->tilt_rad;
+      tracking_loop.on_pantilt(*p);
+      pan_rad = p->pan_rad;
+      tilt_rad = p->tilt_rad;
       continue;
     }
-    const auto* f = std::get_if<sim::CameraFrame>(&*e);
-    if (!f || f->camera_index != track || f->image.empty()) continue;
+    auto* f = std::get_if<sensor::Frame>(&*e);
+    if (!f || f->image.empty()) continue;
     if (first_ns < 0) first_ns = f->stamp_ns;
-    FrameRecord rec;
+    rec = FrameRecord();
     rec.t_s = static_cast<double>(f->stamp_ns - first_ns) * 1e-9;
-    rec.pan_rad = pantilt_rad[0];
-    rec.tilt_rad = pantilt_rad[1];
+    rec.pan_rad = pan_rad;
+    rec.tilt_rad = tilt_rad;
+    const sim::Simulator& sim = source.simulator();
     rec.yaw_rad =
         geometry::euler_from_rotation(sim.truth_at(f->stamp_ns).world_q_body.toRotationMatrix())
             .yaw_rad;
-    const auto truth = project(sim.targets_at(f->stamp_ns).front(), cam, f->world_T_camera);
+    // The true pose the frame was rendered from (the simulator is still at this frame).
+    const auto truth = true_projection(sim.targets_at(f->stamp_ns).front(), cam,
+                                       sim.world_T_camera(track, f->stamp_ns));
     if (truth) {
       rec.truth_valid = true;
       rec.true_u_px = truth->centre_px.x;
@@ -282,75 +354,37 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
       rec.err_u_px = rec.true_u_px - cam.width / 2.0;
       rec.err_v_px = rec.true_v_px - cam.height / 2.0;
     }
-
-    const bool occluded = config.occlude_s && truth && rec.t_s >= config.occlude_s->first &&
-                          rec.t_s < config.occlude_s->second;
-    if (occluded) {
-      f->image.copyTo(image);
-      cv::rectangle(image, grown(truth->box_px, 2.0, 48), cv::Scalar(110, 120, 115), cv::FILLED);
-      ring.push(image, f->stamp_ns, f->sequence);
-    } else {
-      ring.push(f->image, f->stamp_ns, f->sequence);
+    if (config.occlude_s && truth && rec.t_s >= config.occlude_s->first &&
+        rec.t_s < config.occlude_s->second) {
+      cv::rectangle(f->image, grown(truth->box_px, 2.0, 48), cv::Scalar(110, 120, 115), cv::FILLED);
     }
 
-    // Scripted operator commands, as TrackingLoop::select()/release() apply them.
+    tracking_loop.on_frame(*f);  // lock-step: tracked, servoed and observed on return
+    if (rec.state == tracking::TrackState::tracking) {
+      rec.trk_err_u_px = rec.trk_u_px - cam.width / 2.0;
+      rec.trk_err_v_px = rec.trk_v_px - cam.height / 2.0;
+    }
+    out.frames.push_back(rec);
+
+    // The operator's commands between frames, as the ground station's arrive.
     if (!selected_once && rec.t_s >= config.select_at_s) {
       selected_once = true;
-      out.selection = truth ? select(*truth, ring.newest()) : "no truth at the selection";
-      if (!servo) {
+      out.selection = truth ? select(*truth, *f) : "no truth at the selection";
+      if (out.selection != "accepted") {
         out.error = "selection at " + std::to_string(rec.t_s) + " s " + out.selection;
         return out;
       }
     }
     if (config.release_at_s && !released && rec.t_s >= *config.release_at_s) {
       released = true;
-      tracker.release();
-      servo.reset();
-      if (heading_commanded) sim.release_heading();
-      heading_commanded = false;
+      tracking_loop.release();
     }
     if (config.reselect_at_s && released && !reselected && rec.t_s >= *config.reselect_at_s &&
         truth) {
       reselected = true;
-      select(*truth, ring.newest());
+      select(*truth, *f);
     }
-
-    const tracking::TrackResult r = tracker.track(ring.newest());
-    rec.state = r.state;
-    rec.selected = servo != nullptr;
-    rec.features = r.features;
-    rec.match_score = r.match_score;
-    if (r.valid()) {
-      rec.trk_u_px = r.centre_px.x;
-      rec.trk_v_px = r.centre_px.y;
-      rec.trk_err_u_px = r.centre_px.x - cam.width / 2.0;
-      rec.trk_err_v_px = r.centre_px.y - cam.height / 2.0;
-    }
-    if (servo) {
-      std::optional<std::pair<double, double>> target;
-      if (r.valid()) target = std::make_pair(r.centre_px.x, r.centre_px.y);
-      std::optional<std::pair<double, double>> frame_cmd;
-      if (config.compensate_latency) frame_cmd = std::make_pair(pantilt_cmd[0], pantilt_cmd[1]);
-      rec.tick = servo->tick(target, onboard_yaw_rad, frame_cmd);
-      pending.push_back(rec.tick);
-      if (static_cast<int>(pending.size()) > config.latency_frames) {
-        const control::ServoTick& due = pending.front();
-        sim.command_pantilt(due.pan_cmd, due.tilt_cmd);
-        if (due.heading_cmd_rad) {
-          sim.command_heading(*due.heading_cmd_rad);
-          heading_commanded = true;
-        } else if (heading_commanded) {
-          sim.release_heading();
-          heading_commanded = false;
-        }
-        pending.pop_front();
-      }
-    } else {
-      pending.clear();
-      rec.tick.pan_cmd = pantilt_cmd[0];
-      rec.tick.tilt_cmd = pantilt_cmd[1];
-    }
-    out.frames.push_back(rec);
+    actuators.end_frame();
   }
   out.metrics = measure(out.frames);
   return out;

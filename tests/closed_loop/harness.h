@@ -1,8 +1,11 @@
 /// @file
-/// Closed-loop runs of the tracking loop in the simulator, with truth: sim::Simulator +
-/// tracking::FrameRing + tracking::Tracker + control::Servoing in lock-step, wired as
-/// runtime::TrackingLoop wires them (the tracker's centre into the servoing tick, its commands
-/// into the simulator's pan-tilt and heading), with only cam_track rendered.
+/// Closed-loop runs of the agent's tracking loop in the simulator, with truth. The harness runs
+/// the product's own runtime::TrackingLoop (tracker, servoing with the platform geometry derived
+/// from the camera's calibration, heading hand-over, latency compensation) on a
+/// sim::SimulatorSource in lock-step, as `vireo-agent --source sim --speed max` does, with only
+/// cam_track rendered. It plays the operator (selections and releases through the loop's command
+/// interface, between frames, as the ground station's commands arrive) and watches each frame
+/// through the loop's observer; it never repeats the loop's wiring.
 ///
 /// The template is taken from the target's TRUE projection at a given time (a box around the
 /// projected target), and every frame records what the tracker saw next to what was true: the
@@ -11,7 +14,8 @@
 /// Table 3) and the longest stretch without tracking.
 ///
 /// Scripted events for the tests: release and re-select the template (the paper's deselect /
-/// reselect), and an occluder painted over the target in the frames (loss and re-acquisition).
+/// reselect), an occluder painted over the target in the frames (loss and re-acquisition), and
+/// commands held back a few frames on their way to the platform (a loop running late).
 #pragma once
 
 #include <cstdint>
@@ -21,8 +25,12 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core/types.hpp>
+
+#include "camera/pinhole.h"
 #include "control/servoing.h"
 #include "sim/scenario.h"
+#include "sim/targets.h"
 #include "tracking/tracker.h"
 
 namespace vireo::closed_loop {
@@ -41,11 +49,10 @@ struct RunConfig {
   /// A loop running late: the commands of frame k reach the platform at frame k + this (0: as
   /// the agent in lock-step, before the next frame).
   int latency_frames = 0;
-  /// Give the servoing the platform's reported commands at each frame (as the agent does when
-  /// its source has actuators), so it compensates for commands not yet in the image.
+  /// The loop's latency compensation (runtime::TrackingLoopConfig::latency_compensation): the
+  /// servoing takes the platform's reported commands at each frame, as the agent does.
   bool compensate_latency = true;
   std::uint64_t seed = 0;  ///< 0: the scenario's
-  tracking::TrackerConfig tracker;
   /// Controller texts by slot; a missing slot is read from controllers_dir/<slot>.json.
   std::map<std::string, std::string> controller_json;
   std::filesystem::path controllers_dir;
@@ -106,6 +113,16 @@ struct RunResult {
   std::vector<FrameRecord> frames;
   Metrics metrics;
 };
+
+/// A target's true image: the centre (the van's at half its height) and the bounding box of its
+/// corners, through `cam` at the true pose `world_T_camera`; nullopt behind the camera.
+struct TrueProjection {
+  cv::Point2d centre_px;
+  cv::Rect2d box_px;
+};
+std::optional<TrueProjection> true_projection(const sim::TargetState& target,
+                                              const camera::PinholeCamera& cam,
+                                              const geometry::Pose& world_T_camera);
 
 /// Whether the operator's heading switch is on for this scenario by default (the tool's
 /// `--heading auto`): see docs/tracking-and-control.md, "Heading hand-over".
