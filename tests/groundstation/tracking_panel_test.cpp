@@ -538,11 +538,18 @@ TEST(RealAgentTracking, SelectOnTheMarkTracksThenReleaseAndHeadingSwitchFollow) 
     green += any ? 1 : 0;
   }
   EXPECT_GT(green, box.height() / 2) << "green pixels on the box's left edge";
-  // The closed loop's accuracy is the agent's (tests/agent, tests/closed_loop); here the GS in
-  // the same process can starve a sanitizer-built agent, so only the panel's part is checked.
+  // A second of the closed loop (30 states, however slowly a loaded machine sends them; the GS
+  // in this process can starve a sanitizer-built agent): still tracking near the centre, and the
+  // panel shows it. The loop's accuracy against the target's true projection is checked on the
+  // whole agent in tests/agent/tracking_accuracy_test.cpp.
+  ASSERT_TRUE(wait_until([&] { return t.states.size() >= before + 30; }, 20000)) << t.log();
+  const protocol::TrackingState later = t.states.back();
+  EXPECT_EQ(later.state, 1) << later.reason;
+  EXPECT_LT(std::hypot(later.err_u_px, later.err_v_px), 60.f);
   t.panel.flush();
-  EXPECT_GE(t.panel.chart(TrackingChart::pixel_error_px).series("u_px")->points().size(), 1);
+  EXPECT_TRUE(t.panel.statusText().startsWith("tracking | ")) << t.panel.statusText().toStdString();
   EXPECT_TRUE(t.panel.statusText().contains(" features | ")) << t.panel.statusText().toStdString();
+  EXPECT_GE(t.panel.chart(TrackingChart::pixel_error_px).series("u_px")->points().size(), 20);
 
   // Release (the button is enabled while a template is held) -> idle.
   ASSERT_TRUE(t.panel.releaseButton()->isEnabled());
