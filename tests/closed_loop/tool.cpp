@@ -1,6 +1,6 @@
 // vireo-closed-loop: one closed-loop run in the simulator against truth (issue 7's bars).
 //   vireo-closed-loop SCENARIO [--duration S] [--heading on|off] [--seed N] [--csv FILE]
-//                     [--chart FILE.png] [--controllers DIR] [--select-at S]
+//                     [--chart FILE.png] [--controllers DIR] [--select-at S] [--box-scale K]
 //                     [--latency-frames N] [--no-latency-compensation]
 // Prints the Table 3 block (mean, std, RMS, max of the pixel error) and the bar figures.
 #include <cstdlib>
@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
       config.controllers_dir = value();
     } else if (a == "--select-at") {
       config.select_at_s = std::stod(value());
+    } else if (a == "--box-scale") {
+      config.box_scale = std::stod(value());
     } else if (a == "--latency-frames") {
       config.latency_frames = std::stoi(value());
     } else if (a == "--no-latency-compensation") {
@@ -53,7 +55,7 @@ int main(int argc, char** argv) {
     } else {
       std::cerr << "usage: vireo-closed-loop SCENARIO [--duration S] [--heading on|off|auto] "
                    "[--seed N] [--csv FILE] [--chart FILE.png] [--controllers DIR] "
-                   "[--select-at S] [--latency-frames N] [--no-latency-compensation]\n"
+                   "[--select-at S] [--box-scale K] [--latency-frames N] [--no-latency-compensation]\n"
                    "  --heading auto (default): on for the manual pilot, off otherwise\n";
       return a == "--help" ? 0 : 2;
     }
