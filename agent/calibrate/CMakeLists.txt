@@ -4,6 +4,6 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d ccalib)
 vireo_library(calibrate
   SOURCES board.cpp omni.cpp stereo.cpp mask.cpp sensor.cpp
-  DEPS vireo::camera vireo::geometry vireo::io vireo::base opencv_core
+  DEPS vireo::camera vireo::geometry vireo::io vireo::base vireo::text opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_calib3d opencv_ccalib)
 vireo_executable(vireo-calibrate SOURCES main.cpp DEPS vireo::calibrate vireo::io CLI11::CLI11)

@@ -4,16 +4,18 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
+
+#include "text/number.h"
 
 namespace vireo::calibrate {
 
 namespace {
 
 bool parse_int(std::string_view s, int& out) {
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return !s.empty() && ec == std::errc{} && p == s.data() + s.size();
+  const auto v = text::parse_int(s);
+  if (v) out = *v;
+  return v.ok();
 }
 
 }  // namespace

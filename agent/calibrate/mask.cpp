@@ -4,11 +4,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "calibrate/board.h"
 #include "geometry/frames.h"
+#include "text/number.h"
 
 namespace vireo::calibrate {
 
@@ -206,21 +206,9 @@ base::Result<MirrorCircles, std::string> find_mirror_circles(const cv::Mat& imag
 base::Result<Polygon, std::string> parse_polygon(const std::string& text) {
   const std::string bad =
       "--add-polygon '" + text + "': expected x1,y1,x2,y2,x3,y3[,...] (pixels, at least 3 points)";
-  std::vector<double> v;
-  std::size_t a = 0;
-  for (;;) {
-    const std::size_t b = text.find(',', a);
-    const std::string cell = text.substr(a, b == std::string::npos ? b : b - a);
-    double x = 0;
-    const char* begin = cell.data();
-    const char* end = begin + cell.size();
-    while (begin != end && *begin == ' ') ++begin;
-    const auto [p, ec] = std::from_chars(begin, end, x);
-    if (begin == end || ec != std::errc{} || p != end || !std::isfinite(x)) return bad;
-    v.push_back(x);
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
+  const auto numbers = vireo::text::parse_doubles(text);
+  if (!numbers) return bad;
+  const std::vector<double>& v = *numbers;
   if (v.size() < 6 || v.size() % 2) return bad;
   Polygon poly;
   for (std::size_t i = 0; i < v.size(); i += 2) poly.emplace_back(v[i], v[i + 1]);

@@ -1,10 +1,10 @@
 #include "calibrate/sensor.h"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "io/dataset.h"
+#include "text/number.h"
 
 namespace vireo::calibrate {
 
@@ -55,23 +55,11 @@ std::string sensor_yaml_text(const sensor::CameraInfo& camera) {
 
 base::Result<geometry::Pose, std::string> parse_pose(const std::string& text,
                                                      const std::string& option) {
-  std::vector<double> v;
-  std::size_t a = 0;
-  for (;;) {
-    const std::size_t b = text.find(',', a);
-    std::string_view cell(text);
-    cell = cell.substr(a, b == std::string::npos ? std::string::npos : b - a);
-    while (!cell.empty() && cell.front() == ' ') cell.remove_prefix(1);
-    while (!cell.empty() && cell.back() == ' ') cell.remove_suffix(1);
-    double x = 0;
-    const auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
-    if (cell.empty() || ec != std::errc{} || p != cell.data() + cell.size() || !std::isfinite(x)) {
-      return option + " '" + text + "': expected 16 numbers (4x4 row-major) or 3 (x,y,z metres)";
-    }
-    v.push_back(x);
-    if (b == std::string::npos) break;
-    a = b + 1;
+  const auto numbers = vireo::text::parse_doubles(text);
+  if (!numbers) {
+    return option + " '" + text + "': expected 16 numbers (4x4 row-major) or 3 (x,y,z metres)";
   }
+  const std::vector<double>& v = *numbers;
   geometry::Pose T = geometry::Pose::Identity();
   if (v.size() == 3) {
     T.translation() = geometry::Vec3(v[0], v[1], v[2]);

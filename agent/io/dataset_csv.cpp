@@ -1,5 +1,6 @@
-// The dataset's CSV files: the tokenizer, the row checker and the four row readers (states,
-// pan-tilt, GPS, camera frames), and the shortest round-trip form of a double they are written in.
+// The dataset's CSV files (read with text::parse_csv): the row checker and the four row readers
+// (states, pan-tilt, GPS, camera frames), and the shortest round-trip form of a double they are
+// written in.
 #include "io/dataset_csv.h"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "text/csv.h"
 #include "text/yaml_fields.h"
 
 namespace vireo::io {
@@ -51,56 +53,25 @@ const char* const kPanTiltColumns[] = {"timestamp", "pan", "tilt", "pan_cmd", "t
 const char* const kGpsColumns[] = {"timestamp", "p_x", "p_y", "p_z", "v_x", "v_y", "v_z"};
 const char* const kCameraColumns[] = {"timestamp", "filename"};
 
-std::string trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return std::string(s);
-}
+using text::CsvRow;
 
-// A CSV file: rows of trimmed cells with their line numbers; '#' lines and blank lines skipped.
-struct CsvRow {
-  int line;
-  std::vector<std::string> cells;
-};
-
-std::vector<CsvRow> read_csv(const std::string& text) {
-  std::vector<CsvRow> rows;
-  int line = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    ++line;
-    const std::string l = trim(std::string_view(text).substr(pos, end - pos));
-    pos = end + 1;
-    if (l.empty() || l[0] == '#') {
-      if (end == text.size()) break;
-      continue;
-    }
-    CsvRow row{line, {}};
-    std::size_t a = 0;
-    for (;;) {
-      const std::size_t b = l.find(',', a);
-      row.cells.push_back(trim(std::string_view(l).substr(a, b == std::string::npos ? b : b - a)));
-      if (b == std::string::npos) break;
-      a = b + 1;
-    }
-    rows.push_back(std::move(row));
-    if (end == text.size()) break;
-  }
-  return rows;
+// A headerless CSV file (EuRoC's header is a '#' comment) with its fixed column names, or Failure.
+text::CsvTable read_csv(const fs::path& file, const std::string& content,
+                        const char* const* columns, std::size_t ncolumns) {
+  auto t = text::parse_csv(content, file.string(), {.header = false, .comment = '#'});
+  if (!t) throw Failure{t.error()};
+  t->columns.names.assign(columns, columns + ncolumns);
+  return std::move(*t);
 }
 
 class CsvChecker {
  public:
-  CsvChecker(fs::path file, const char* const* columns, std::size_t ncolumns,
+  CsvChecker(fs::path file, const text::CsvColumns& columns,
              std::vector<std::size_t> allowed_counts)
-      : file_(std::move(file)),
-        columns_(columns, columns + ncolumns),
-        allowed_(std::move(allowed_counts)) {}
+      : file_(std::move(file)), columns_(columns), allowed_(std::move(allowed_counts)) {}
 
   void check_count(const CsvRow& r) const {
-    const std::size_t n = r.cells.size();
+    const std::size_t n = r.fields.size();
     if (std::find(allowed_.begin(), allowed_.end(), n) != allowed_.end()) return;
     std::size_t want = allowed_.back();
     for (std::size_t a : allowed_) {
@@ -111,7 +82,7 @@ class CsvChecker {
     }
     if (n < want) {
       throw Failure{field_message(
-          file_, r.line, columns_[n],
+          file_, r.line, columns_.names[n],
           "missing (row has " + std::to_string(n) + " columns, expected " + counts() + ")")};
     }
     throw Failure{field_message(file_, r.line, "",
@@ -119,35 +90,22 @@ class CsvChecker {
   }
 
   std::int64_t stamp(const CsvRow& r) {
-    const std::string& s = r.cells[0];
-    std::int64_t v = 0;
-    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc{} || p != s.data() + s.size() || s.empty()) {
+    auto v = columns_.integer(r, 0, 0);
+    if (!v) throw Failure{v.error()};
+    if (have_prev_ && *v <= prev_) {
       throw Failure{
-          field_message(file_, r.line, "timestamp", "expected an integer (ns), got '" + s + "'")};
+          field_message(file_, r.line, "timestamp",
+                        r.fields[0] + " is not after the previous row's " + std::to_string(prev_))};
     }
-    if (v < 0) throw Failure{field_message(file_, r.line, "timestamp", "negative: " + s)};
-    if (have_prev_ && v <= prev_) {
-      throw Failure{field_message(file_, r.line, "timestamp",
-                                  s + " is not after the previous row's " + std::to_string(prev_))};
-    }
-    prev_ = v;
+    prev_ = *v;
     have_prev_ = true;
-    return v;
+    return *v;
   }
 
   double number(const CsvRow& r, std::size_t i) const {
-    const std::string& s = r.cells[i];
-    double v = 0;
-    const char* b = s.data();
-    const char* e = b + s.size();
-    if (b != e && *b == '+') ++b;
-    const auto [p, ec] = std::from_chars(b, e, v);
-    if (s.empty() || ec != std::errc{} || p != e || !std::isfinite(v)) {
-      throw Failure{
-          field_message(file_, r.line, columns_[i], "expected a number, got '" + s + "'")};
-    }
-    return v;
+    auto v = columns_.number(r, i);
+    if (!v) throw Failure{v.error()};
+    return *v;
   }
 
   const fs::path& file() const { return file_; }
@@ -163,7 +121,7 @@ class CsvChecker {
   }
 
   fs::path file_;
-  std::vector<std::string> columns_;
+  const text::CsvColumns& columns_;
   std::vector<std::size_t> allowed_;
   std::int64_t prev_ = 0;
   bool have_prev_ = false;
@@ -199,9 +157,10 @@ std::string filename_problem(const std::string& name) {
 
 template <class T>
 std::vector<T> read_states(const fs::path& file, const std::string& text) {
-  CsvChecker c(file, kStateColumns, 17, {8, 11, 17});
+  const text::CsvTable t = read_csv(file, text, kStateColumns, 17);
+  CsvChecker c(file, t.columns, {8, 11, 17});
   std::vector<T> out;
-  for (const CsvRow& r : read_csv(text)) {
+  for (const CsvRow& r : t.rows) {
     c.check_count(r);
     T s;
     s.stamp_ns = c.stamp(r);
@@ -213,8 +172,8 @@ std::vector<T> read_states(const fs::path& file, const std::string& text) {
           field_message(file, r.line, "q_RS_w",
                         "quaternion (w, x, y, z) has norm " + format_double(n) + ", expected 1")};
     }
-    if (r.cells.size() >= 11) s.world_v_mps = {c.number(r, 8), c.number(r, 9), c.number(r, 10)};
-    if (r.cells.size() >= 17) {
+    if (r.fields.size() >= 11) s.world_v_mps = {c.number(r, 8), c.number(r, 9), c.number(r, 10)};
+    if (r.fields.size() >= 17) {
       s.gyro_bias_radps = {c.number(r, 11), c.number(r, 12), c.number(r, 13)};
       s.accel_bias_mps2 = {c.number(r, 14), c.number(r, 15), c.number(r, 16)};
     }
@@ -224,15 +183,16 @@ std::vector<T> read_states(const fs::path& file, const std::string& text) {
 }
 
 std::vector<PanTiltSample> read_pantilt(const fs::path& file, const std::string& text) {
-  CsvChecker c(file, kPanTiltColumns, 5, {3, 5});
+  const text::CsvTable t = read_csv(file, text, kPanTiltColumns, 5);
+  CsvChecker c(file, t.columns, {3, 5});
   std::vector<PanTiltSample> out;
-  for (const CsvRow& r : read_csv(text)) {
+  for (const CsvRow& r : t.rows) {
     c.check_count(r);
     PanTiltSample s;
     s.stamp_ns = c.stamp(r);
     s.pan_rad = c.number(r, 1);
     s.tilt_rad = c.number(r, 2);
-    if (r.cells.size() == 5) {
+    if (r.fields.size() == 5) {
       s.pan_cmd = c.number(r, 3);
       s.tilt_cmd = c.number(r, 4);
     }
@@ -242,14 +202,15 @@ std::vector<PanTiltSample> read_pantilt(const fs::path& file, const std::string&
 }
 
 std::vector<GpsSample> read_gps(const fs::path& file, const std::string& text) {
-  CsvChecker c(file, kGpsColumns, 7, {4, 7});
+  const text::CsvTable t = read_csv(file, text, kGpsColumns, 7);
+  CsvChecker c(file, t.columns, {4, 7});
   std::vector<GpsSample> out;
-  for (const CsvRow& r : read_csv(text)) {
+  for (const CsvRow& r : t.rows) {
     c.check_count(r);
     GpsSample s;
     s.stamp_ns = c.stamp(r);
     s.world_p_m = {c.number(r, 1), c.number(r, 2), c.number(r, 3)};
-    if (r.cells.size() == 7) s.world_v_mps = {c.number(r, 4), c.number(r, 5), c.number(r, 6)};
+    if (r.fields.size() == 7) s.world_v_mps = {c.number(r, 4), c.number(r, 5), c.number(r, 6)};
     out.push_back(s);
   }
   return out;
@@ -257,13 +218,14 @@ std::vector<GpsSample> read_gps(const fs::path& file, const std::string& text) {
 
 std::vector<FrameRecord> read_camera_csv(const fs::path& file, const std::string& text,
                                          const fs::path& data_dir) {
-  CsvChecker c(file, kCameraColumns, 2, {2});
+  const text::CsvTable t = read_csv(file, text, kCameraColumns, 2);
+  CsvChecker c(file, t.columns, {2});
   std::vector<FrameRecord> out;
-  for (const CsvRow& r : read_csv(text)) {
+  for (const CsvRow& r : t.rows) {
     c.check_count(r);
     FrameRecord f;
     f.stamp_ns = c.stamp(r);
-    f.filename = r.cells[1];
+    f.filename = r.fields[1];
     if (f.filename.empty()) throw Failure{field_message(file, r.line, "filename", "empty")};
     if (std::string why = filename_problem(f.filename); !why.empty()) {
       throw Failure{field_message(file, r.line, "filename", why)};

@@ -1,15 +1,13 @@
 #include "runtime/options.h"
 
-#include <cstdio>
-
 #include <CLI/CLI.hpp>
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "io/sources.h"
+#include "text/number.h"
 #include "transport/transport.h"
 
 namespace vireo::runtime {
@@ -27,13 +25,9 @@ CLI::Validator finite_in(double lo, double hi) {
   const std::string range = number_text(lo) + ".." + number_text(hi);
   return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
-        double v = 0;
-        const char* end = text.data() + text.size();
-        const auto [p, ec] = std::from_chars(text.data(), end, v);
-        if (ec != std::errc{} || p != end || !std::isfinite(v)) {
-          return "'" + text + "' is not a number";
-        }
-        if (v < lo || v > hi) return "'" + text + "' is outside " + range;
+        const auto v = vireo::text::parse_double(text);
+        if (!v) return v.error();
+        if (*v < lo || *v > hi) return "'" + text + "' is outside " + range;
         return {};
       },
       range);
@@ -43,11 +37,9 @@ CLI::Validator integer_in(long lo, long hi) {
   const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
   return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
-        long v = 0;
-        const char* end = text.data() + text.size();
-        const auto [p, ec] = std::from_chars(text.data(), end, v);
-        if (ec != std::errc{} || p != end) return "'" + text + "' is not an integer";
-        if (v < lo || v > hi) return "'" + text + "' is outside " + range;
+        const auto v = vireo::text::parse_int64(text);
+        if (!v) return v.error();
+        if (*v < lo || *v > hi) return "'" + text + "' is outside " + range;
         return {};
       },
       range);
@@ -85,16 +77,10 @@ base::Result<ScriptedSelect, std::string> parse_select(const std::string& text) 
     return form;
   }
   s.camera = text.substr(0, colon);
-  double v[5];
-  char tail = 0;
-  const std::string numbers = text.substr(colon + 1, at - colon - 1) + "," + text.substr(at + 1);
-  if (std::sscanf(numbers.c_str(), "%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4],
-                  &tail) != 5) {
-    return form;
-  }
-  for (double x : v) {
-    if (!std::isfinite(x)) return form;
-  }
+  const auto numbers = vireo::text::parse_doubles(text.substr(colon + 1, at - colon - 1) + "," +
+                                                  text.substr(at + 1));
+  if (!numbers || numbers->size() != 5) return form;
+  const std::vector<double>& v = *numbers;
   s.x_px = v[0];
   s.y_px = v[1];
   s.width_px = v[2];

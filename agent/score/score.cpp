@@ -62,9 +62,8 @@ class Accumulator {
 base::Result<std::vector<AttitudeRow>, std::string> read_attitude_csv(const std::string& path) {
   auto t = read_table(path, {"timestamp_ns", "roll_rad", "pitch_rad", "yaw_rad", "valid"});
   if (!t) return t.error();
-  const bool split =
-      std::find(t->header.begin(), t->header.end(), "roll_pitch_valid") != t->header.end();
-  Columns c(*t, path);
+  const Columns c(*t);
+  const bool split = c.has("roll_pitch_valid");
   std::vector<AttitudeRow> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
     AttitudeRow row;
@@ -98,7 +97,7 @@ base::Result<std::vector<AttitudeRow>, std::string> read_attitude_csv(const std:
 base::Result<std::vector<StereoRow>, std::string> read_stereo_csv(const std::string& path) {
   auto t = read_table(path, {"timestamp_ns", "height_m", "x_m", "y_m", "yaw_rad", "valid"});
   if (!t) return t.error();
-  Columns c(*t, path);
+  const Columns c(*t);
   std::vector<StereoRow> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {
     StereoRow row;

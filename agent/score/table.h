@@ -1,6 +1,7 @@
 /// @file
 /// The CSV tables vireo-score reads (the agent's --estimates files): a header row naming the
-/// columns, then one row per frame. Errors name the file, line and column.
+/// columns, then one row per frame, read with text::read_csv. Errors name the file, line and
+/// column in text::CsvColumns' form ("FILE:12: field 'roll_rad': 'x' is not a number").
 #pragma once
 
 #include <cstdint>
@@ -8,14 +9,11 @@
 #include <vector>
 
 #include "base/result.h"
+#include "text/csv.h"
 
 namespace vireo::score {
 
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::vector<int> line_of;  ///< file line of each row (1 = the header)
-};
+using Table = text::CsvTable;
 
 /// Reads `path`; fails when it cannot be read, is empty, or lacks a column in `needed`.
 base::Result<Table, std::string> read_table(const std::string& path,
@@ -24,19 +22,20 @@ base::Result<Table, std::string> read_table(const std::string& path,
 /// Numbers by column name.
 class Columns {
  public:
-  Columns(const Table& t, std::string path) : t_(t), path_(std::move(path)) {}
-  /// The number in column `name` (one of the table's) of row `r`; "nan" reads as NaN; otherwise
-  /// the reason ("FILE:12: roll_rad: 'x' is not a number").
+  explicit Columns(const Table& t) : t_(t) {}
+  /// The number in column `name` (one of the table's) of row `r`; "nan" reads as NaN (the agent
+  /// writes it for an invalid estimate), "inf" does not; otherwise the reason
+  /// ("FILE:12: field 'roll_rad': 'x' is not a number").
   base::Result<double, std::string> number(std::size_t r, const std::string& name) const;
   /// A timestamp: a non-negative integer of ns, as the agent writes them; "nan", "inf" or
-  /// "1e30" would be undefined as an int64 ("FILE:12: timestamp_ns: 'nan' is not a time (an
-  /// integer of ns, 0 or more)").
+  /// "1e30" would be undefined as an int64 ("FILE:12: field 'timestamp_ns': 'nan' is not a time
+  /// (an integer of ns, 0 or more)").
   base::Result<std::int64_t, std::string> stamp_ns(std::size_t r, const std::string& name) const;
-  bool has(const std::string& name) const;
+  bool has(const std::string& name) const { return t_.columns.find(name).has_value(); }
+  std::size_t rows() const { return t_.rows.size(); }
 
  private:
   const Table& t_;
-  std::string path_;
 };
 
 }  // namespace vireo::score

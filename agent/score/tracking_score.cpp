@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "score/table.h"
+#include "text/number.h"
 
 namespace vireo::score {
 
@@ -24,22 +25,21 @@ base::Result<std::vector<BenchmarkBox>, std::string> read_boxes(const std::strin
     }
     if (line.find_first_not_of(' ') == std::string::npos) continue;
     std::istringstream fields(line);
-    std::string text[4], extra;
-    if (!(fields >> text[0] >> text[1] >> text[2] >> text[3]) || (fields >> extra)) {
+    std::string word[4], extra;
+    if (!(fields >> word[0] >> word[1] >> word[2] >> word[3]) || (fields >> extra)) {
       return path + ":" + std::to_string(number) + ": needs 4 numbers x,y,w,h";
     }
     double v[4];
     bool absent = false;
     for (int k = 0; k < 4; ++k) {
-      char* end = nullptr;
-      v[k] = std::strtod(text[k].c_str(), &end);
-      if (*end != '\0') {
-        return path + ":" + std::to_string(number) + ": '" + text[k] + "' is not a number";
-      }
+      // UAV123 marks a frame without the target by NaN,NaN,NaN,NaN.
+      auto x = text::parse_double(word[k], text::NanPolicy::allow_nan);
+      if (!x) return path + ":" + std::to_string(number) + ": " + x.error();
+      v[k] = *x;
       absent = absent || std::isnan(v[k]);
     }
     if (!absent && (!std::isfinite(v[0] + v[1] + v[2] + v[3]) || v[2] <= 0 || v[3] <= 0)) {
-      return path + ":" + std::to_string(number) + ": box " + text[2] + "x" + text[3] +
+      return path + ":" + std::to_string(number) + ": box " + word[2] + "x" + word[3] +
              " has no area";
     }
     out.push_back({v[0] - 1, v[1] - 1, v[2], v[3], !absent});
@@ -51,7 +51,7 @@ base::Result<std::vector<BenchmarkBox>, std::string> read_boxes(const std::strin
 base::Result<std::vector<TrackedRow>, std::string> read_tracking_csv(const std::string& path) {
   auto t = read_table(path, {"timestamp_ns", "u_px", "v_px", "valid"});
   if (!t) return t.error();
-  const Columns c(*t, path);
+  const Columns c(*t);
   const bool boxes = c.has("box_w_px") && c.has("box_h_px");
   std::vector<TrackedRow> out;
   for (std::size_t r = 0; r < t->rows.size(); ++r) {

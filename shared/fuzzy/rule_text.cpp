@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fuzzy/validate.h"
+#include "text/number.h"
 
 namespace vireo::fuzzy {
 
@@ -50,13 +51,9 @@ class Parser {
     } while (keyword("and"));
     if (keyword("with")) {
       if (tok_.kind != Token::Kind::number) return fail("expected a weight after 'with'");
-      double w = 0;
-      const auto [end, ec] =
-          std::from_chars(tok_.text.data(), tok_.text.data() + tok_.text.size(), w);
-      if (ec != std::errc() || end != tok_.text.data() + tok_.text.size()) {
-        return fail(std::string("bad weight '") + std::string(tok_.text) + "'");
-      }
-      r.weight = w;
+      const auto w = vireo::text::parse_double(tok_.text);
+      if (!w) return fail(std::string("bad weight '") + std::string(tok_.text) + "'");
+      r.weight = *w;
       advance();
     }
     if (tok_.kind != Token::Kind::end)

@@ -2,7 +2,6 @@
 /// Small text helpers shared by the FLL and FIS readers (internal to fuzzy_io).
 #pragma once
 
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include "fuzzy/definition.h"
 #include "fuzzy/problem.h"
+#include "text/number.h"
 
 namespace vireo::fuzzy_io::detail {
 
@@ -91,25 +91,20 @@ inline std::string invalid_utf8_message(std::size_t offset, unsigned char byte) 
          kHex[byte >> 4] + kHex[byte & 15] + ")";
 }
 
-/// A whole-string number: decimals, exponents, nan, inf, -inf.
+/// A whole-string number, trimmed: decimals, exponents, nan, inf, -inf (text::parse_double,
+/// which the file formats' own messages replace).
 inline std::optional<double> to_number(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
-  return v;
+  const auto v = vireo::text::parse_double(trim(s), vireo::text::NanPolicy::allow_all);
+  if (!v) return std::nullopt;
+  return *v;
 }
 
-/// A whole-string decimal integer: "12", "+3", "-1"; not "1e9", "1.0" or "nan". Read into 64
-/// bits, so callers range-check before narrowing; nullopt beyond them too.
+/// A whole-string decimal integer, trimmed: "12", "+3", "-1"; not "1e9", "1.0" or "nan". Read
+/// into 64 bits, so callers range-check before narrowing; nullopt beyond them too.
 inline std::optional<long long> to_integer(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  long long v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
-  return v;
+  const auto v = vireo::text::parse_int64(trim(s));
+  if (!v) return std::nullopt;
+  return *v;
 }
 
 /// For a problem with a value that is not an integer in [lo, hi]: limit_exceeded when it is a

@@ -1,8 +1,8 @@
 #include "text/yaml_fields.h"
 
-#include <charconv>
-#include <cmath>
 #include <sstream>
+
+#include "text/number.h"
 
 namespace vireo::text::yaml {
 
@@ -22,15 +22,11 @@ std::string quoted(const YAML::Node& n) {
   return "nothing";
 }
 
+// YAML allows .inf/.nan; a configuration never means them.
 std::optional<double> parse_double(const std::string& s) {
-  // YAML allows .inf/.nan; a configuration never means them.
-  double v = 0;
-  const char* b = s.data();
-  const char* e = b + s.size();
-  if (b != e && *b == '+') ++b;
-  const auto [p, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc{} || p != e || !std::isfinite(v)) return std::nullopt;
-  return v;
+  auto v = text::parse_double(s, NanPolicy::reject);
+  if (!v) return std::nullopt;
+  return *v;
 }
 
 }  // namespace
@@ -137,13 +133,10 @@ double Map::number_in(const std::string& key, double fallback, double lo, double
 
 long Map::integer(const std::string& key) {
   const YAML::Node n = get(key);
-  long v = 0;
-  const std::string& s = n.IsScalar() ? n.Scalar() : std::string();
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (!n.IsScalar() || ec != std::errc{} || p != s.data() + s.size()) {
-    fail(key, "expected an integer, got " + quoted(n));
-  }
-  return v;
+  const base::Result<std::int64_t, std::string> v =
+      n.IsScalar() ? parse_int64(n.Scalar()) : std::string("not a scalar");
+  if (!v) fail(key, "expected an integer, got " + quoted(n));
+  return *v;
 }
 
 long Map::integer(const std::string& key, long fallback) {

@@ -2,4 +2,4 @@
 vireo_executable(vireo-link SOURCES vireo_link.cpp schema_doc.cpp DEPS vireo::link CLI11::CLI11)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 vireo_executable(vireo-fuzzy SOURCES vireo_fuzzy.cpp
-                 DEPS vireo::fuzzy_io CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs)
+                 DEPS vireo::fuzzy_io vireo::text CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs)

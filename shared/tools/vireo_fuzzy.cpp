@@ -20,6 +20,7 @@
 #include "fuzzy/rule_text.h"
 #include "fuzzy/validate.h"
 #include "fuzzy_io/formats.h"
+#include "text/csv.h"
 #include "tools/guarded_main.h"
 
 namespace {
@@ -117,47 +118,17 @@ int convert(const std::string& in, const std::string& out, int resolution) {
 // ---- eval
 // -------------------------------------------------------------------------------------------
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (char ch : line) {
-    if (ch == '"') {
-      quoted = !quoted;
-    } else if (ch == ',' && !quoted) {
-      cells.push_back(cell);
-      cell.clear();
-    } else if (ch != '\r') {
-      cell += ch;
-    }
-  }
-  cells.push_back(cell);
-  for (auto& c : cells) {
-    const auto b = c.find_first_not_of(" \t");
-    const auto e = c.find_last_not_of(" \t");
-    c = b == std::string::npos ? std::string() : c.substr(b, e - b + 1);
-  }
-  return cells;
-}
-
-std::optional<double> to_number(const std::string& s) {
-  if (s == "nan" || s == "NaN" || s == "NAN") return std::numeric_limits<double>::quiet_NaN();
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size()) return std::nullopt;
-  return v;
-}
-
 int eval(const std::string& path, bool quiet) {
   auto c = load(path, quiet);
   if (!c) return 1;
-  std::string line;
-  if (!std::getline(std::cin, line)) {
-    std::fprintf(stderr, "%s: eval: no header line on stdin (it names the input variables)\n",
-                 kTool);
+  text::CsvReader reader(std::cin, "stdin");
+  if (const auto error = reader.start()) {
+    std::fprintf(stderr, "%s: eval: %s (a header line names the input variables)\n", kTool,
+                 error->c_str());
     return 2;
   }
-  const std::vector<std::string> header = split_csv(line);
+  const text::CsvColumns& columns = reader.columns();
+  const std::vector<std::string>& header = columns.names;
   std::vector<std::size_t> column(c->input_count());
   std::string missing, ignored;
   for (std::size_t i = 0; i < c->input_count(); ++i) {
@@ -184,16 +155,21 @@ int eval(const std::string& path, bool quiet) {
   }
   std::printf("\n");
   std::vector<double> in(c->input_count()), out(c->output_count());
-  long row = 1, clamped = 0;
-  while (std::getline(std::cin, line)) {
-    ++row;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> cells = split_csv(line);
+  long clamped = 0;
+  for (;;) {
+    auto next = reader.next();
+    if (!next) {
+      std::fprintf(stderr, "%s: eval: %s\n", kTool, next.error().c_str());
+      return 2;
+    }
+    if (!*next) break;
+    const text::CsvRow& cells = **next;
+    const long row = cells.line;
     for (std::size_t i = 0; i < in.size(); ++i) {
-      const auto v = column[i] < cells.size() ? to_number(cells[column[i]]) : std::nullopt;
+      // NaN is an input a controller answers with its default; inf is no measurement.
+      const auto v = columns.number(cells, column[i], text::NanPolicy::allow_nan);
       if (!v) {
-        std::fprintf(stderr, "%s: eval: line %ld: '%s' is not a number\n", kTool, row,
-                     column[i] < cells.size() ? cells[column[i]].c_str() : "");
+        std::fprintf(stderr, "%s: eval: %s\n", kTool, v.error().c_str());
         return 2;
       }
       in[i] = *v;
@@ -350,7 +326,8 @@ int surface(const SurfaceOptions& o) {
   for (const std::string& a : o.at) {
     const auto eq = a.find('=');
     const auto i = eq == std::string::npos ? std::nullopt : c->input_index(a.substr(0, eq));
-    const auto v = eq == std::string::npos ? std::nullopt : to_number(a.substr(eq + 1));
+    const auto v = eq == std::string::npos ? base::Result<double, std::string>(std::string())
+                                           : text::parse_double(a.substr(eq + 1));
     if (!i || !v) {
       std::fprintf(stderr, "%s: surface: --at needs INPUT=VALUE, got '%s'\n", kTool, a.c_str());
       return 2;

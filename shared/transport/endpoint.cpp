@@ -1,8 +1,7 @@
 #include <boost/asio/ip/address.hpp>
 #include <boost/system/error_code.hpp>
 
-#include <charconv>
-
+#include "text/number.h"
 #include "transport/transport.h"
 
 namespace vireo::transport {
@@ -14,17 +13,13 @@ base::Result<Endpoint, std::string> parse_endpoint(const std::string& text) {
   }
   std::string host = text.substr(0, colon);
   const std::string port_text = text.substr(colon + 1);
-  unsigned port = 0;
-  const auto [end, ec] =
-      std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
-  if (ec != std::errc{} || end != port_text.data() + port_text.size() || port > 65535) {
-    return "address '" + text + "': port '" + port_text + "' is not a number 0..65535";
-  }
+  const auto port = vireo::text::parse_int(port_text, 0, 65535);
+  if (!port) return "address '" + text + "': port '" + port_text + "' is not a number 0..65535";
   if (host.size() > 2 && host.front() == '[' && host.back() == ']')
     host = host.substr(1, host.size() - 2);
   boost::system::error_code error;
   const auto addr = boost::asio::ip::make_address(host, error);
-  if (!error) return Endpoint(addr, static_cast<unsigned short>(port));
+  if (!error) return Endpoint(addr, static_cast<unsigned short>(*port));
   boost::asio::io_context io;
   boost::asio::ip::udp::resolver resolver(io);
   const auto results = resolver.resolve(boost::asio::ip::udp::v4(), host, port_text, error);

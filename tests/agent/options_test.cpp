@@ -124,7 +124,7 @@ TEST(ParseAgentOptions, HealthRateOutOfRangeIsOneLine) {
   }
   EXPECT_NE(parse({"--key", "k", "--health-rate", "500"}).text.find("'500' is outside 1..50"),
             std::string::npos);
-  EXPECT_NE(parse({"--key", "k", "--health-rate", "nan"}).text.find("'nan' is not a number"),
+  EXPECT_NE(parse({"--key", "k", "--health-rate", "nan"}).text.find("'nan' is not a finite number"),
             std::string::npos);
 }
 

@@ -158,6 +158,17 @@ TEST_F(Cli, EvalRefusesAHeaderWithoutTheInputs) {
       << r.err;
 }
 
+TEST_F(Cli, EvalNamesTheLineColumnAndValueThatIsNotANumber) {
+  const Outcome r = run("eval " + pan(), "err_u_px,derr_u_px_per_frame\r\n1,2\r\n3,x\r\n");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("eval: stdin:3: field 'derr_u_px_per_frame': 'x' is not a number"),
+            std::string::npos)
+      << r.err;
+  const Outcome missing = run("eval " + pan(), "err_u_px,derr_u_px_per_frame\n1\n");
+  EXPECT_NE(missing.err.find("stdin:2: field 'derr_u_px_per_frame': missing"), std::string::npos)
+      << missing.err;
+}
+
 TEST_F(Cli, ConvertsBetweenFormatsAndBack) {
   const std::string fll = (dir_ / "pan.fll").string(), fis = (dir_ / "pan.fis").string(),
                     json = (dir_ / "back.json").string();

@@ -91,7 +91,7 @@ TEST(Score, CsvErrorsNameFileLineAndField) {
                          "66666667,0.1,x,0,1\n";
   auto r = read_attitude_csv(path);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), path + ":3: pitch_rad: 'x' is not a number");
+  EXPECT_EQ(r.error(), path + ":3: field 'pitch_rad': 'x' is not a number");
   std::ofstream(path) << "timestamp_ns,roll_rad,yaw_rad,valid\n";
   r = read_attitude_csv(path);
   ASSERT_FALSE(r.ok());
@@ -117,13 +117,13 @@ TEST(Score, TimestampsMustBeIntegersOfNs) {
                             << bad << ",0.1,0.2,0,1\n";
     auto a = read_attitude_csv(attitude);
     ASSERT_FALSE(a.ok()) << bad;
-    EXPECT_EQ(a.error(), attitude + ":3: timestamp_ns: '" + bad +
+    EXPECT_EQ(a.error(), attitude + ":3: field 'timestamp_ns': '" + bad +
                              "' is not a time (an integer of ns, 0 or more)");
     std::ofstream(stereo) << "timestamp_ns,height_m,x_m,y_m,yaw_rad,valid\n"
                           << bad << ",5,0,0,0,1\n";
     auto s = read_stereo_csv(stereo);
     ASSERT_FALSE(s.ok()) << bad;
-    EXPECT_EQ(s.error(), stereo + ":2: timestamp_ns: '" + bad +
+    EXPECT_EQ(s.error(), stereo + ":2: field 'timestamp_ns': '" + bad +
                              "' is not a time (an integer of ns, 0 or more)");
   }
   std::ofstream(attitude) << "timestamp_ns,roll_rad,pitch_rad,yaw_rad,valid\n"

@@ -83,6 +83,19 @@ TEST(ScoreTracking, PrecisionSuccessAndLostAsTheBenchmarksCountThem) {
   EXPECT_TRUE(std::isnan(t.success_auc));
 }
 
+// A table saved on Windows (CRLF, a last line without a newline) reads as the agent's own; an
+// infinity is refused: the agent writes nan for an invalid estimate, never inf.
+TEST(ReadTrackingCsv, ReadsCrlfAndRefusesInfinity) {
+  const auto crlf =
+      read_tracking_csv(write("t6.csv", "timestamp_ns,u_px,v_px,valid\r\n5,1,2,1\r\n6,3,4,0"));
+  ASSERT_TRUE(crlf) << crlf.error();
+  ASSERT_EQ(crlf->size(), 2u);
+  EXPECT_TRUE((*crlf)[0].valid);
+  EXPECT_DOUBLE_EQ((*crlf)[1].v_px, 4);
+  const std::string inf = write("t7.csv", "timestamp_ns,u_px,v_px,valid\n5,inf,2,1\n");
+  EXPECT_EQ(read_tracking_csv(inf).error(), inf + ":2: field 'u_px': 'inf' is not a finite number");
+}
+
 TEST(ReadTrackingCsv, ReadsTheAgentsColumnsWithOrWithoutBoxSizes) {
   const auto with = read_tracking_csv(write(
       "t1.csv",
@@ -99,13 +112,13 @@ TEST(ReadTrackingCsv, ReadsTheAgentsColumnsWithOrWithoutBoxSizes) {
   ASSERT_TRUE(without) << without.error();
   EXPECT_TRUE(std::isnan((*without)[0].box_w_px));
   const std::string bad = write("t3.csv", "timestamp_ns,u_px,v_px,valid\n5,1,zz,1\n");
-  EXPECT_EQ(read_tracking_csv(bad).error(), bad + ":2: v_px: 'zz' is not a number");
+  EXPECT_EQ(read_tracking_csv(bad).error(), bad + ":2: field 'v_px': 'zz' is not a number");
   const std::string no_col = write("t4.csv", "timestamp_ns,u_px,valid\n");
   EXPECT_EQ(read_tracking_csv(no_col).error(), no_col + ":1: no column 'v_px'");
   // Finite but beyond int64 (the cast would be undefined), and not a time at all.
   for (const std::string stamp : {"1e30", "nan", "inf", "-5"}) {
     const std::string huge = write("t5.csv", "timestamp_ns,u_px,v_px,valid\n" + stamp + ",1,2,1\n");
-    EXPECT_EQ(read_tracking_csv(huge).error(), huge + ":2: timestamp_ns: '" + stamp +
+    EXPECT_EQ(read_tracking_csv(huge).error(), huge + ":2: field 'timestamp_ns': '" + stamp +
                                                    "' is not a time (an integer of ns, 0 or more)");
   }
 }
