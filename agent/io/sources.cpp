@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -13,12 +14,11 @@
 
 namespace vireo::io {
 
-using sensor::FrameSource;
-
 using base::Result;
 using sensor::CameraInfo;
 using sensor::Event;
 using sensor::Frame;
+using sensor::FrameSource;
 
 // --- dataset
 // ---------------------------------------------------------------------------------------

@@ -9,8 +9,9 @@
 #include <string>
 #include <string_view>
 #include <utility>
-#include <variant>
 #include <vector>
+
+#include "base/result.h"
 
 namespace vireo::fuzzy {
 
@@ -75,38 +76,21 @@ using Problems = std::vector<Problem>;
 /// "field: message [code]".
 std::string to_string(const Problem& problem);
 
-/// A value or the problems that prevented it (never both, never an empty list of problems).
+/// A value or the problems that prevented it (never both, never an empty list of problems):
+/// base::Result<T, Problems>, plus what the engine's callers need on top of it, a Result made
+/// from one Problem and `problems()` for `error()`.
 template <class T>
-class Result {
- public:
-  Result(T value) : v_(std::move(value)) {}              // NOLINT: implicit by design
-  Result(Problems problems) : v_(std::move(problems)) {  // NOLINT
-    assert(!std::get<1>(v_).empty());
-  }
-  Result(Problem problem) : v_(Problems{std::move(problem)}) {}  // NOLINT
-  bool ok() const { return v_.index() == 0; }
-  explicit operator bool() const { return ok(); }
-  /// Precondition: ok().
-  T& value() {
-    assert(ok());
-    return std::get<0>(v_);
-  }
-  const T& value() const {
-    assert(ok());
-    return std::get<0>(v_);
-  }
-  T& operator*() { return value(); }
-  const T& operator*() const { return value(); }
-  T* operator->() { return &value(); }
-  const T* operator->() const { return &value(); }
-  /// Precondition: !ok().
-  const Problems& problems() const {
-    assert(!ok());
-    return std::get<1>(v_);
-  }
+class Result : public base::Result<T, Problems> {
+  using Base = base::Result<T, Problems>;
 
- private:
-  std::variant<T, Problems> v_;
+ public:
+  Result(T value) : Base(std::move(value)) {}              // NOLINT: implicit by design
+  Result(Problems problems) : Base(std::move(problems)) {  // NOLINT
+    assert(!this->error().empty());
+  }
+  Result(Problem problem) : Base(Problems{std::move(problem)}) {}  // NOLINT
+  /// Precondition: !ok().
+  const Problems& problems() const { return this->error(); }
 };
 
 }  // namespace vireo::fuzzy
