@@ -50,4 +50,4 @@ target_compile_definitions(vireo-test-agent-lossy-soak
 # the simulator's truth watched at each frame), with the closed-loop harness's true projection
 # (tests/closed_loop, a target defined after this folder).
 vireo_test(vireo-test-agent-tracking-accuracy SOURCES tracking_accuracy_test.cpp
-           DEPS vireo::runtime vireo::sim vireo_closed_loop LABELS integration)
+           DEPS vireo::runtime vireo::sim vireo::text vireo_closed_loop LABELS integration)

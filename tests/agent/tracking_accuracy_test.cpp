@@ -11,13 +11,13 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "closed_loop/harness.h"
 #include "runtime/agent.h"
 #include "sim/source.h"
+#include "text/csv.h"
 
 namespace vireo::testing {
 namespace {
@@ -70,27 +70,34 @@ class TruthWatcher : public sensor::FrameSource {
 struct Row {
   std::int64_t stamp_ns = 0;
   bool valid = false;
-  double u_px = 0, v_px = 0, err_u_px = 0, err_v_px = 0;
+  double u_px = 0, v_px = 0;
 };
 
-// tracking.csv's rows (design.md §3.1): timestamp_ns,u_px,v_px,err_u_px,err_v_px,valid,...
+// tracking.csv's rows (design.md §3.1), read by name with the project's CSV reader.
 std::vector<Row> read_tracking_csv(const fs::path& path) {
   std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
+  auto table = text::read_csv(in, path.filename().string());
+  EXPECT_TRUE(table.ok()) << table.error();
   std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::string f[6];
-    for (auto& x : f) std::getline(fields, x, ',');
-    Row r;
-    r.stamp_ns = std::stoll(f[0]);
-    r.valid = f[5] == "1";
-    if (r.valid) {
-      r.u_px = std::stod(f[1]);
-      r.v_px = std::stod(f[2]);
+  if (!table.ok()) return rows;
+  const text::CsvColumns& c = table->columns;
+  const auto stamp = c.require("timestamp_ns"), valid = c.require("valid"), u = c.require("u_px"),
+             v = c.require("v_px");
+  for (const auto* col : {&stamp, &valid, &u, &v}) EXPECT_TRUE(col->ok()) << col->error();
+  if (!stamp.ok() || !valid.ok() || !u.ok() || !v.ok()) return rows;
+  for (const text::CsvRow& r : table->rows) {
+    Row row;
+    const auto t = c.integer(r, *stamp, 0);
+    EXPECT_TRUE(t.ok()) << t.error();
+    row.stamp_ns = t.ok() ? *t : -1;
+    row.valid = r.fields.at(*valid) == "1";
+    if (row.valid) {
+      const auto x = c.number(r, *u), y = c.number(r, *v);
+      EXPECT_TRUE(x.ok() && y.ok()) << "line " << r.line;
+      row.u_px = x.ok() ? *x : 0;
+      row.v_px = y.ok() ? *y : 0;
     }
-    rows.push_back(r);
+    rows.push_back(row);
   }
   return rows;
 }
