@@ -1,5 +1,6 @@
 #include "stereo/height.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -31,12 +32,29 @@ HeightEstimate StereoHeight::estimate(const cv::Mat& left, const cv::Mat& right)
     }
   }
   rig_.rectify(left, right, grey_left_, grey_right_);
-  detect_features(grey_left_, config_.corners, left_, corner_scratch_);
-  detect_features(grey_right_, config_.corners, right_, corner_scratch_);
+  // Noise (issue 19): measured on both images; the pair is smoothed alike (or not at all) so the
+  // left/right ZNCC compares like with like, and patches must vary by more than what is left.
+  const NoiseConfig& nc = config_.noise;
+  e.noise_sigma = std::max(estimate_frame_noise(grey_left_, nc, noise_scratch_),
+                           estimate_frame_noise(grey_right_, nc, noise_scratch_));
+  e.smoothing_kernel = smoothing_kernel_for(e.noise_sigma, nc);
+  e.smoothed = e.smoothing_kernel > 0;
+  double residual_sigma = e.noise_sigma;
+  if (e.smoothed) {
+    smooth_binomial(grey_left_, e.smoothing_kernel, smooth_scratch_);
+    smooth_binomial(grey_right_, e.smoothing_kernel, smooth_scratch_);
+    residual_sigma *= smoothing_noise_factor(e.smoothing_kernel);
+  }
+  CornerConfig corners = config_.corners;
+  corners.min_patch_sigma = std::max(corners.min_patch_sigma,
+                                     static_cast<float>(nc.patch_sigma_per_noise * residual_sigma));
+  e.patch_sigma = patch_sigma_ = corners.min_patch_sigma;
+  detect_features(grey_left_, corners, left_, corner_scratch_);
+  detect_features(grey_right_, corners, right_, corner_scratch_);
   e.corners_left = static_cast<int>(left_.size());
   e.corners_right = static_cast<int>(right_.size());
-  match_stereo(left_, right_, grey_left_, grey_right_, config_.match,
-               config_.corners.min_patch_sigma, scratch_, matches_);
+  match_stereo(left_, right_, grey_left_, grey_right_, config_.match, corners.min_patch_sigma,
+               scratch_, matches_);
   e.matched = static_cast<int>(matches_.size());
 
   const camera::PinholeCamera& c = rig_.camera;

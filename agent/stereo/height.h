@@ -16,6 +16,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "stereo/match.h"
+#include "stereo/noise.h"
 #include "stereo/plane.h"
 #include "stereo/rig.h"
 #include "stereo/zncc.h"
@@ -26,6 +27,7 @@ struct HeightConfig {
   CornerConfig corners;
   MatchConfig match;
   PlaneConfig plane;
+  NoiseConfig noise;  ///< per-frame noise: smoothing and the patch-texture threshold (issue 19)
 };
 
 struct HeightEstimate {
@@ -37,10 +39,14 @@ struct HeightEstimate {
                                                            ///< pointing to the ground
   Eigen::Vector3d normal_body = Eigen::Vector3d::UnitZ();  ///< the same in the body frame
   int corners_left = 0, corners_right = 0;
-  int matched = 0;         ///< double-checked stereo matches
-  int inliers = 0;         ///< of the plane
-  double residual_m = 0;   ///< RMS point-to-plane distance of the inliers
-  double residual_px = 0;  ///< RMS disparity residual of the inliers
+  int matched = 0;           ///< double-checked stereo matches
+  int inliers = 0;           ///< of the plane
+  double residual_m = 0;     ///< RMS point-to-plane distance of the inliers
+  double residual_px = 0;    ///< RMS disparity residual of the inliers
+  double noise_sigma = 0;    ///< estimated sensor noise, grey levels (the larger of the two images)
+  bool smoothed = false;     ///< the pair was smoothed before corners and ZNCC (noise_sigma high)
+  int smoothing_kernel = 0;  ///< its binomial kernel's side (0 = not smoothed, 3 or 5)
+  float patch_sigma = 0;     ///< the patch-texture threshold used, grey levels
 };
 
 class StereoHeight {
@@ -55,7 +61,10 @@ class StereoHeight {
   const HeightConfig& config() const { return config_; }
 
   // What the last estimate saw (for odometry and overlays); valid until the next call.
-  const cv::Mat& left_grey() const { return grey_left_; }
+  const cv::Mat& left_grey() const { return grey_left_; }  ///< smoothed when the noise was high
+  /// The patch-texture threshold of the last pair (grey levels; CornerConfig::min_patch_sigma
+  /// raised to the noise left in the images): temporal ZNCC on left_grey() uses it too.
+  float patch_sigma() const { return patch_sigma_; }
   const Features& left_features() const { return left_; }
   const Features& right_features() const { return right_; }
   const std::vector<StereoMatch>& matches() const { return matches_; }
@@ -68,7 +77,9 @@ class StereoHeight {
  private:
   StereoRig rig_;
   HeightConfig config_;
-  cv::Mat grey_left_, grey_right_;
+  cv::Mat grey_left_, grey_right_, smooth_scratch_;
+  float patch_sigma_ = 0;
+  std::vector<double> noise_scratch_;
   CornerScratch corner_scratch_;
   Features left_, right_;
   MatchScratch scratch_;

@@ -138,7 +138,7 @@ void StereoOdometry::match(const View& ref, const View& cur, const Eigen::Isomet
   pairs_.clear();
   dst_.clear();
   dst_index_.clear();
-  const float sigma = config_.height.corners.min_patch_sigma;
+  const float sigma = height_.patch_sigma();
   for (int i = 0; i < nr; ++i) {
     const int j = best_cur_[i];
     if (j < 0 || best_ref_[j] != i) continue;  // mutual best only

@@ -8,7 +8,7 @@ target_link_libraries(vireo_stereo_survey PUBLIC vireo::stereo vireo::sim PRIVAT
 
 vireo_test(vireo-test-stereo
   SOURCES zncc_test.cpp plane_test.cpp icp_test.cpp rig_test.cpp height_test.cpp aloe_test.cpp
-          survey_test.cpp
+          survey_test.cpp noise_test.cpp
   DEPS vireo::stereo vireo_stereo_survey vireo::io vireo::render opencv_imgproc opencv_imgcodecs
   LABELS unit)
 target_compile_definitions(vireo-test-stereo

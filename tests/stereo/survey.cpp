@@ -71,6 +71,10 @@ SurveyResult run_survey(const sim::Scenario& scenario, double duration_s, std::u
     row.inliers = e.height.inliers;
     row.residual_px = e.height.residual_px;
     row.motion_inliers = e.motion_inliers;
+    row.motion_matches = e.motion_matches;
+    row.noise_sigma = e.height.noise_sigma;
+    row.smoothed = e.height.smoothing_kernel;
+    row.patch_sigma = e.height.patch_sigma;
     row.keyframe = e.keyframe;
     if (!world_T_body0 && e.valid) {
       world_T_body0 = world_T_body;

@@ -22,6 +22,10 @@ struct SurveyRow {
   double true_x_m = 0, true_y_m = 0, true_yaw_rad = 0;
   int matched = 0, inliers = 0, motion_inliers = 0;
   double residual_px = 0;  ///< of the plane
+  double noise_sigma = 0;  ///< estimated sensor noise of the pair, grey levels
+  int smoothed = 0;        ///< smoothing kernel of the pair (0 = none, 3 or 5)
+  float patch_sigma = 0;   ///< patch-texture threshold used
+  int motion_matches = 0;  ///< temporal matches
   bool keyframe = false;
   std::string reason;
 };

@@ -64,6 +64,18 @@ int main(int argc, char** argv) {
       config.min_inliers = std::stoi(value());
     } else if (a == "--frame-to-frame") {
       config.keyframe_min_inliers = 1 << 30;  // every frame becomes the keyframe
+    } else if (a == "--smooth-above") {
+      config.height.noise.smooth_above_sigma = std::stod(value());
+    } else if (a == "--smooth-kernel") {
+      config.height.noise.smooth_kernel = std::stoi(value());
+    } else if (a == "--max-residual") {
+      config.height.noise.max_residual_sigma = std::stod(value());
+    } else if (a == "--patch-noise") {
+      config.height.noise.patch_sigma_per_noise = std::stod(value());
+    } else if (a == "--noise-block") {
+      config.height.noise.block_px = std::stoi(value());
+    } else if (a == "--noise-quantile") {
+      config.height.noise.quantile = std::stod(value());
     } else if (a == "--no-icp") {
       config.refine_icp = false;
     } else {
@@ -73,7 +85,11 @@ int main(int argc, char** argv) {
              "  tuning: [--quality Q] [--max-corners N] [--cell PX] [--unique MARGIN] "
              "[--patch-sigma G]\n"
              "          [--sparse-corners (first)] [--dropouts] [--median-cap K] [--[no-]reseed]\n"
-             "          [--temporal-zncc Z] [--search PX] [--wide PX] [--min-inliers N]\n";
+             "          [--temporal-zncc Z] [--search PX] [--wide PX] [--min-inliers N]\n"
+             "          [--smooth-above SIGMA] [--smooth-kernel 3|5] [--patch-noise K] "
+             "[--noise-block PX]\n"
+             "          [--noise-quantile Q]"
+             "          [--max-residual SIGMA]\n";
       return a == "--help" ? 0 : 2;
     }
   }
@@ -98,13 +114,14 @@ int main(int argc, char** argv) {
     std::ofstream out(csv);
     out << "timestamp_ns,valid,height_m,true_height_m,body_height_m,true_body_height_m,x_m,y_m,"
            "yaw_rad,true_x_m,true_y_m,true_yaw_rad,matched,inliers,motion_inliers,keyframe,"
-           "residual_px,reason\n";
+           "residual_px,noise_sigma,smoothing_kernel,patch_sigma,motion_matches,reason\n";
     for (const auto& w : r.rows)
       out << w.stamp_ns << "," << w.valid << "," << w.height_m << "," << w.true_height_m << ","
           << w.body_height_m << "," << w.true_body_height_m << "," << w.x_m << "," << w.y_m << ","
           << w.yaw_rad << "," << w.true_x_m << "," << w.true_y_m << "," << w.true_yaw_rad << ","
           << w.matched << "," << w.inliers << "," << w.motion_inliers << "," << w.keyframe << ","
-          << w.residual_px << ",\"" << w.reason << "\"\n";
+          << w.residual_px << "," << w.noise_sigma << "," << w.smoothed << "," << w.patch_sigma
+          << "," << w.motion_matches << ",\"" << w.reason << "\"\n";
   }
   std::cout << stereo::test::summary(r) << "\n";
   return 0;
