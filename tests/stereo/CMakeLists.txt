@@ -14,7 +14,8 @@ vireo_test(vireo-test-stereo
 target_compile_definitions(vireo-test-stereo
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
 
-vireo_test(vireo-test-stereo-survey SOURCES survey_full_test.cpp survey_sparse_test.cpp
+vireo_test(vireo-test-stereo-survey
+  SOURCES survey_full_test.cpp survey_sparse_test.cpp survey_real_test.cpp
   DEPS vireo_stereo_survey vireo::io LABELS integration)
 target_compile_definitions(vireo-test-stereo-survey
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")

@@ -37,6 +37,12 @@ TEST(StereoSurvey, First15sMeetTheBars) {
   // The vehicle turned (90 deg, then on towards 180) and the estimate followed.
   EXPECT_GT(std::abs(r.rows.back().true_yaw_rad), geometry::rad(90));
   EXPECT_NEAR(r.rows.back().yaw_rad, r.rows.back().true_yaw_rad, geometry::rad(1));
+  // Clean frames are used as they are (issue 19's noise handling stays off: noise <= 2.04 grey
+  // levels here, the threshold is 3), so the clean figures are those from before it.
+  for (const auto& row : r.rows) {
+    EXPECT_EQ(row.smoothed, 0) << row.stamp_ns << ": noise " << row.noise_sigma;
+    EXPECT_EQ(row.patch_sigma, 3.0f) << row.stamp_ns;
+  }
   std::cout << summary(r) << "\n";
 }
 
