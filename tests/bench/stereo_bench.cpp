@@ -1,6 +1,8 @@
 // Stereo height and motion speed on real simulator frames (stereo-survey, 320x240), one frame
 // pair per iteration; run pinned to one core: taskset -c 0 build/.../vireo-bench-stereo.
 // Bar (issue 5): height + motion <= 3 ms per frame pair. The paper ran at 10 fps (100 ms).
+// height_and_motion/real_cameras: the same stretch of stereo-survey-real (issue 19: noisy pairs,
+// measured and smoothed; bar: within 20 % of the clean pairs' cost before issue 19).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -27,35 +29,43 @@ struct Flight {
   std::optional<StereoRig> rig;
 };
 
-/// 100 consecutive pairs from 12 s into the survey (3 to 9 m, turning and climbing).
+/// 100 consecutive pairs from 12 s into `scenario` (the survey: 3 to 9 m, turning and climbing).
+Flight record_flight(const char* scenario) {
+  Flight out;
+  auto s = sim::load_scenario(scenario, VIREO_SCENARIO_DIR);
+  if (!s.ok()) return out;
+  sim::SimulatorOptions o;
+  o.duration_s = 12 + 100 / 15.0;
+  sim::Simulator sim(test::stereo_only(*s), o);
+  const auto& cams = sim.cameras();
+  int li = -1, ri = -1;
+  for (std::size_t i = 0; i < cams.size(); ++i) {
+    if (cams[i].name == "cam_left") li = static_cast<int>(i);
+    if (cams[i].name == "cam_right") ri = static_cast<int>(i);
+  }
+  auto rig = make_rig(sim::camera_info(cams[li], s->pantilt, {}),
+                      sim::camera_info(cams[ri], s->pantilt, {}));
+  if (!rig.ok()) return out;
+  out.rig = *rig;
+  cv::Mat left;
+  while (auto e = sim.next()) {
+    auto* fr = std::get_if<sim::CameraFrame>(&*e);
+    if (!fr || fr->stamp_ns < 12'000'000'000) continue;
+    if (fr->camera_index == li) left = fr->image;
+    if (fr->camera_index == ri && !left.empty())
+      out.pairs.push_back({left, fr->image, fr->stamp_ns});
+  }
+  return out;
+}
+
 const Flight& flight() {
-  static const Flight f = [] {
-    Flight out;
-    auto s = sim::load_scenario("stereo-survey", VIREO_SCENARIO_DIR);
-    if (!s.ok()) return out;
-    sim::SimulatorOptions o;
-    o.duration_s = 12 + 100 / 15.0;
-    sim::Simulator sim(test::stereo_only(*s), o);
-    const auto& cams = sim.cameras();
-    int li = -1, ri = -1;
-    for (std::size_t i = 0; i < cams.size(); ++i) {
-      if (cams[i].name == "cam_left") li = static_cast<int>(i);
-      if (cams[i].name == "cam_right") ri = static_cast<int>(i);
-    }
-    auto rig = make_rig(sim::camera_info(cams[li], s->pantilt, {}),
-                        sim::camera_info(cams[ri], s->pantilt, {}));
-    if (!rig.ok()) return out;
-    out.rig = *rig;
-    cv::Mat left;
-    while (auto e = sim.next()) {
-      auto* fr = std::get_if<sim::CameraFrame>(&*e);
-      if (!fr || fr->stamp_ns < 12'000'000'000) continue;
-      if (fr->camera_index == li) left = fr->image;
-      if (fr->camera_index == ri && !left.empty())
-        out.pairs.push_back({left, fr->image, fr->stamp_ns});
-    }
-    return out;
-  }();
+  static const Flight f = record_flight("stereo-survey");
+  return f;
+}
+
+/// The same pairs under real camera conditions (issue 19): noisy, so they are smoothed.
+const Flight& real_flight() {
+  static const Flight f = record_flight("stereo-survey-real");
   return f;
 }
 
@@ -94,8 +104,8 @@ void height(benchmark::State& st) {
   st.counters["valid_fraction"] = static_cast<double>(valid) / std::max<std::size_t>(1, n);
 }
 
-void height_and_motion(benchmark::State& st, const OdometryConfig& c) {
-  const Flight& f = flight();
+void height_and_motion(benchmark::State& st, const OdometryConfig& c, bool real = false) {
+  const Flight& f = real ? real_flight() : flight();
   if (f.pairs.empty()) return st.SkipWithError("no frames");
   StereoOdometry odo(*f.rig, c);
   std::size_t i = 0, valid = 0, n = 0;
@@ -144,6 +154,8 @@ BENCHMARK_CAPTURE(height_and_motion, icp, OdometryConfig{})->Unit(benchmark::kMi
 BENCHMARK_CAPTURE(height_and_motion, correspondences_only, without_icp())
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(height_and_motion, sparse_corners, OdometryConfig::sparse_corners())
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(height_and_motion, real_cameras, OdometryConfig{}, true)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
