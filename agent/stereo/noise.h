@@ -1,12 +1,12 @@
 /// @file
 /// The sensor noise of a grey frame, and the frame prepared for matching under it (issue 19).
-/// Real cameras add read and shot noise (sigma ~6 grey levels on stereo-survey-real, 2 on the
-/// clean simulator frames). At that level a 9x9 patch of flat ground varies by the noise alone,
-/// passes a fixed texture threshold of 3 grey levels and correlates with nothing; and two views of
-/// the same textured patch correlate at sigma_s^2 / (sigma_s^2 + sigma_n^2), below the temporal
-/// threshold of 0.85 unless the texture is 2.4 times the noise. So the frame's noise is measured
-/// each frame, the images are smoothed when it is high, and the patch-texture threshold follows
-/// the noise that is left (docs/stereo.md, "Noise").
+/// Real cameras add read and shot noise (sigma ~6 per colour channel on stereo-survey-real, about
+/// 4 in grey; 2 and 1.3 on the clean simulator frames). Then a 9x9 patch of flat ground varies
+/// by the noise alone, passes a fixed texture threshold of 3 grey levels and correlates with
+/// nothing; and two views of the same textured patch correlate at sigma_s^2 / (sigma_s^2 +
+/// sigma_n^2), below the temporal threshold of 0.85 unless the texture is 2.4 times the noise.
+/// So the frame's noise is measured each frame, the images are smoothed when it is high, and the
+/// patch-texture threshold follows the noise that is left (docs/stereo.md, "Noise").
 #pragma once
 
 #include <opencv2/core/mat.hpp>
@@ -28,17 +28,19 @@ double estimate_noise_sigma(const cv::Mat& grey, int row_step = 1);
 
 /// The same estimate per block of `block` x `block` pixels, and the `quantile` (0..1) of the
 /// blocks' values: texture and edges raise some blocks, noise raises all of them, so a low
-/// quantile reads the noise on the flattest ground in view. On pure noise it reads a few per
-/// cent low (the blocks' spread). `scratch` is reused between calls. 0 when no block fits.
+/// quantile reads the noise on the flattest ground in view. On pure noise it reads low by the
+/// blocks' spread (0.75 of sigma for 8 px blocks at the 0.05 quantile; NoiseConfig::block_bias).
+/// `scratch` is reused between calls. 0 when no block fits.
 double estimate_noise_sigma_blocks(const cv::Mat& grey, int block, double quantile,
                                    std::vector<double>& scratch);
 
 struct NoiseConfig {
   /// Frames whose estimated noise is above this (grey levels of the grey image) are smoothed
   /// before corners and ZNCC; at or below it they are used as they are, so clean frames give the
-  /// same figures as before issue 19. Measured: clean simulator frames 1.5-2.1 (sigma 2 per
-  /// channel, x 0.67 by the grey conversion, plus texture) 1.5-2.6 on seed 1 and up to 3.7 on the
-  /// more textured seeds 2 and 3; stereo-survey-real 3.2-5.5 (sigma 6 x 0.67 at grey 100).
+  /// same figures as before issue 19. Measured (estimate_frame_noise, 30 s): clean stereo-survey
+  /// 1.45-2.04 on seed 1 (sigma 2 per channel, x 0.67 by the grey conversion, plus texture), up
+  /// to 2.9 and 3.7 on the more textured seeds 2 and 3; stereo-survey-real 3.2-5.5 on seeds 1-4
+  /// (sigma 6 x 0.67 at grey 100).
   /// Negative: never smooth. Smoothing clean frames costs drift and yaw (docs/stereo.md, "Noise").
   double smooth_above_sigma = 3.0;
   /// The smallest binomial kernel (3 or 5) that brings the noise down to this (grey levels) is
