@@ -8,13 +8,14 @@ target_link_libraries(vireo_stereo_survey PUBLIC vireo::stereo vireo::sim PRIVAT
 
 vireo_test(vireo-test-stereo
   SOURCES zncc_test.cpp plane_test.cpp icp_test.cpp rig_test.cpp height_test.cpp aloe_test.cpp
-          survey_test.cpp
+          survey_test.cpp noise_test.cpp
   DEPS vireo::stereo vireo_stereo_survey vireo::io vireo::render opencv_imgproc opencv_imgcodecs
   LABELS unit)
 target_compile_definitions(vireo-test-stereo
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
 
-vireo_test(vireo-test-stereo-survey SOURCES survey_full_test.cpp survey_sparse_test.cpp
+vireo_test(vireo-test-stereo-survey
+  SOURCES survey_full_test.cpp survey_sparse_test.cpp survey_real_test.cpp
   DEPS vireo_stereo_survey vireo::io LABELS integration)
 target_compile_definitions(vireo-test-stereo-survey
   PRIVATE VIREO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
