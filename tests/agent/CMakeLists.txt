@@ -21,6 +21,9 @@ vireo_test(vireo-test-agent-process SOURCES agent_process_test.cpp
 # Issue 13's low-altitude stereo bars on the agent's own wiring, scored by the vireo-score library.
 vireo_test(vireo-test-agent-sparse-stereo SOURCES sparse_stereo_test.cpp
            DEPS vireo_agent_test_support vireo::score vireo::io LABELS integration TIMEOUT 900)
+# Issue 19's bars under real camera conditions on the agent's own wiring (seed 2, held out).
+vireo_test(vireo-test-agent-real-cameras SOURCES real_cameras_test.cpp
+           DEPS vireo_agent_test_support vireo::score vireo::io LABELS integration TIMEOUT 900)
 # Issue 2's fuzz bar: 100,000+ bad datagrams at a running agent.
 vireo_test(vireo-test-agent-fuzz-bar SOURCES fuzz_bar_test.cpp
            DEPS vireo_agent_test_support LABELS integration)

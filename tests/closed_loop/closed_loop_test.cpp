@@ -64,6 +64,24 @@ TEST(ClosedLoop, StaticMarkStaysCentredDuringManualFlight) {
   EXPECT_GT(worst, 120);
 }
 
+// Issue 19: the same 20 s under real camera conditions (manual-real: auto-exposure with ±25 %
+// swings, up to 7 px of motion blur on the tracking image during the doublets, vignetting, noise,
+// JPEG 85). Measured: RMS 12.3 px (clean 12.1), max 44.8, tracker within 3.9 px of truth; over
+// 60 s RMS 15.1 px, max 44.9, tracker - truth RMS 2.6 / 2.8 px, max 9.4.
+TEST(ClosedLoop, StaticMarkStaysCentredUnderRealCameraConditions) {
+  const sim::Scenario s = scenario("manual-real");
+  RunConfig c = config(20);
+  c.heading_enabled = heading_by_default(s);
+  const RunResult r = run(s, c);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const Metrics& m = r.metrics;
+  EXPECT_EQ(m.longest_untracked_s, 0) << table(r);
+  EXPECT_LE(m.rms_px, 15) << table(r);
+  EXPECT_LE(m.max_px, 60) << table(r);
+  EXPECT_LE(m.drift_u.max_abs, 6) << table(r);
+  EXPECT_LE(m.drift_v.max_abs, 6) << table(r);
+}
+
 // Issue 12: hovering over the static mark the servos rest instead of chattering. Before, the
 // tilt controller's output changed sign on 80 % of the frames (pan 63 %) and the tilt command
 // travelled 38 counts/s for an error of 1.6 px RMS: the centroid of wide output terms clipped at
