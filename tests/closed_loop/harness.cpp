@@ -238,6 +238,80 @@ bool heading_by_default(const sim::Scenario& scenario) {
   return scenario.pilot == sim::PilotMode::manual;
 }
 
+namespace {
+
+// What is true at a tracking frame: the time since the first frame, the platform's angles, the
+// vehicle's heading and the target's projection (the simulator is still at this frame).
+FrameRecord truth_at_frame(const sim::Simulator& sim, int track, const camera::PinholeCamera& cam,
+                           const sensor::Frame& f, double t_s, double pan_rad, double tilt_rad,
+                           std::optional<TrueProjection>& truth) {
+  FrameRecord rec;
+  rec.t_s = t_s;
+  rec.pan_rad = pan_rad;
+  rec.tilt_rad = tilt_rad;
+  rec.yaw_rad =
+      geometry::euler_from_rotation(sim.truth_at(f.stamp_ns).world_q_body.toRotationMatrix())
+          .yaw_rad;
+  truth = true_projection(sim.targets_at(f.stamp_ns).front(), cam,
+                          sim.world_T_camera(track, f.stamp_ns));
+  if (truth) {
+    rec.truth_valid = true;
+    rec.true_u_px = truth->centre_px.x;
+    rec.true_v_px = truth->centre_px.y;
+    rec.err_u_px = rec.true_u_px - cam.width / 2.0;
+    rec.err_v_px = rec.true_v_px - cam.height / 2.0;
+  }
+  return rec;
+}
+
+// The scripted operator: selections (a box around the true projection) and the release, sent
+// between frames through the loop's command interface, as the ground station's arrive.
+class Operator {
+ public:
+  Operator(const RunConfig& config, runtime::TrackingLoop& loop) : config_(config), loop_(loop) {}
+
+  /// After frame `f` (at t_s): "" or why the run cannot go on (the first selection refused).
+  std::string after_frame(double t_s, const std::optional<TrueProjection>& truth,
+                          const sensor::Frame& f, std::string& selection) {
+    if (!selected_ && t_s >= config_.select_at_s) {
+      selected_ = true;
+      selection = truth ? select(*truth, f) : "no truth at the selection";
+      if (selection != "accepted") return "selection at " + std::to_string(t_s) + " s " + selection;
+    }
+    if (config_.release_at_s && !released_ && t_s >= *config_.release_at_s) {
+      released_ = true;
+      loop_.release();
+    }
+    if (config_.reselect_at_s && released_ && !reselected_ && t_s >= *config_.reselect_at_s &&
+        truth) {
+      reselected_ = true;
+      select(*truth, f);
+    }
+    return {};
+  }
+
+ private:
+  std::string select(const TrueProjection& p, const sensor::Frame& f) {
+    protocol::SelectTemplate msg;
+    msg.camera = loop_.camera();
+    msg.frame_sequence = f.sequence;
+    msg.stamp_ns = f.stamp_ns;
+    const cv::Rect2d box = grown(p.box_px, config_.box_scale, config_.min_box_px);
+    msg.x_px = static_cast<float>(box.x);
+    msg.y_px = static_cast<float>(box.y);
+    msg.width_px = static_cast<float>(box.width);
+    msg.height_px = static_cast<float>(box.height);
+    const std::string why = loop_.select(msg);
+    return why.empty() ? std::string("accepted") : "rejected: " + why;
+  }
+
+  const RunConfig& config_;
+  runtime::TrackingLoop& loop_;
+  bool selected_ = false, released_ = false, reselected_ = false;
+};
+
+}  // namespace
+
 RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
   RunResult out;
   out.scenario = scenario.name;
@@ -304,24 +378,9 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
     return out;
   }
 
-  bool selected_once = false, released = false, reselected = false;
+  Operator op(config, tracking_loop);
   std::int64_t first_ns = -1;
   double pan_rad = 0, tilt_rad = 0;
-  // The operator's selection, as the ground station sends it: a box on a frame the loop has.
-  auto select = [&](const TrueProjection& p, const sensor::Frame& f) {
-    protocol::SelectTemplate msg;
-    msg.camera = info.name;
-    msg.frame_sequence = f.sequence;
-    msg.stamp_ns = f.stamp_ns;
-    const cv::Rect2d box = grown(p.box_px, config.box_scale, config.min_box_px);
-    msg.x_px = static_cast<float>(box.x);
-    msg.y_px = static_cast<float>(box.y);
-    msg.width_px = static_cast<float>(box.width);
-    msg.height_px = static_cast<float>(box.height);
-    const std::string why = tracking_loop.select(msg);
-    return why.empty() ? std::string("accepted") : "rejected: " + why;
-  };
-
   while (auto e = source.next()) {
     if (const auto* o = std::get_if<sensor::OnboardSample>(&*e)) {
       tracking_loop.on_onboard(*o);
@@ -336,54 +395,21 @@ RunResult run(const sim::Scenario& scenario, const RunConfig& config) {
     auto* f = std::get_if<sensor::Frame>(&*e);
     if (!f || f->image.empty()) continue;
     if (first_ns < 0) first_ns = f->stamp_ns;
-    rec = FrameRecord();
-    rec.t_s = static_cast<double>(f->stamp_ns - first_ns) * 1e-9;
-    rec.pan_rad = pan_rad;
-    rec.tilt_rad = tilt_rad;
-    const sim::Simulator& sim = source.simulator();
-    rec.yaw_rad =
-        geometry::euler_from_rotation(sim.truth_at(f->stamp_ns).world_q_body.toRotationMatrix())
-            .yaw_rad;
-    // The true pose the frame was rendered from (the simulator is still at this frame).
-    const auto truth = true_projection(sim.targets_at(f->stamp_ns).front(), cam,
-                                       sim.world_T_camera(track, f->stamp_ns));
-    if (truth) {
-      rec.truth_valid = true;
-      rec.true_u_px = truth->centre_px.x;
-      rec.true_v_px = truth->centre_px.y;
-      rec.err_u_px = rec.true_u_px - cam.width / 2.0;
-      rec.err_v_px = rec.true_v_px - cam.height / 2.0;
-    }
-    if (config.occlude_s && truth && rec.t_s >= config.occlude_s->first &&
-        rec.t_s < config.occlude_s->second) {
+    const double t_s = static_cast<double>(f->stamp_ns - first_ns) * 1e-9;
+    std::optional<TrueProjection> truth;
+    rec = truth_at_frame(source.simulator(), track, cam, *f, t_s, pan_rad, tilt_rad, truth);
+    if (config.occlude_s && truth && t_s >= config.occlude_s->first &&
+        t_s < config.occlude_s->second) {
       cv::rectangle(f->image, grown(truth->box_px, 2.0, 48), cv::Scalar(110, 120, 115), cv::FILLED);
     }
-
     tracking_loop.on_frame(*f);  // lock-step: tracked, servoed and observed on return
     if (rec.state == tracking::TrackState::tracking) {
       rec.trk_err_u_px = rec.trk_u_px - cam.width / 2.0;
       rec.trk_err_v_px = rec.trk_v_px - cam.height / 2.0;
     }
     out.frames.push_back(rec);
-
-    // The operator's commands between frames, as the ground station's arrive.
-    if (!selected_once && rec.t_s >= config.select_at_s) {
-      selected_once = true;
-      out.selection = truth ? select(*truth, *f) : "no truth at the selection";
-      if (out.selection != "accepted") {
-        out.error = "selection at " + std::to_string(rec.t_s) + " s " + out.selection;
-        return out;
-      }
-    }
-    if (config.release_at_s && !released && rec.t_s >= *config.release_at_s) {
-      released = true;
-      tracking_loop.release();
-    }
-    if (config.reselect_at_s && released && !reselected && rec.t_s >= *config.reselect_at_s &&
-        truth) {
-      reselected = true;
-      select(*truth, *f);
-    }
+    out.error = op.after_frame(t_s, truth, *f, out.selection);
+    if (!out.error.empty()) return out;
     actuators.end_frame();
   }
   out.metrics = measure(out.frames);
