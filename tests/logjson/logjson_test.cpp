@@ -11,6 +11,7 @@
 #include <random>
 
 #include "logjson/logjson.h"
+#include "protocol/all_structs.h"
 #include "protocol/random_fill.h"
 
 namespace vireo::logjson {
@@ -47,12 +48,7 @@ struct Finite {
 
 template <class T>
 class LogJsonRoundTrip : public ::testing::Test {};
-using Structs =
-    ::testing::Types<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState, LoopStat,
-                     ReasonCount, LinkCounters, SetHealthRate, CameraDesc, SetThumbnails,
-                     ControllerStatus, SetController, RollbackController, StateEstimate,
-                     ThumbnailInfo, TrackingState, PixelPoint, AttitudeEstimate, StereoEstimate,
-                     SelectTemplate, SetHeadingControl>;
+using Structs = protocol::testing::AllStructs;
 TYPED_TEST_SUITE(LogJsonRoundTrip, Structs);
 
 // Random values, often extreme (integer limits, denormals, the largest floats, full-length

@@ -7,6 +7,7 @@
 #include <new>
 #include <random>
 
+#include "protocol/all_structs.h"
 #include "protocol/codec.h"
 #include "protocol/frame.h"
 #include "protocol/random_fill.h"
@@ -52,12 +53,7 @@ using testing::RandomFiller;
 
 template <class T>
 class CodecRoundTrip : public ::testing::Test {};
-using Structs =
-    ::testing::Types<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState, LoopStat,
-                     ReasonCount, LinkCounters, SetHealthRate, CameraDesc, SetThumbnails,
-                     ControllerStatus, SetController, RollbackController, StateEstimate,
-                     ThumbnailInfo, TrackingState, PixelPoint, AttitudeEstimate, StereoEstimate,
-                     SelectTemplate, SetHeadingControl>;
+using Structs = testing::AllStructs;
 TYPED_TEST_SUITE(CodecRoundTrip, Structs);
 
 constexpr int kInstances = 3000;

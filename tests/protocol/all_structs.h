@@ -1,0 +1,19 @@
+/// @file
+/// Every visitable struct of the link schema, for typed tests that must cover each one (the
+/// codec's round trips, the flight log's JSON). A struct added to protocol/schema.h goes here.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include "protocol/schema.h"
+
+namespace vireo::protocol::testing {
+
+using AllStructs =
+    ::testing::Types<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState, LoopStat,
+                     ReasonCount, LinkCounters, SetHealthRate, CameraDesc, SetThumbnails,
+                     ControllerStatus, SetController, RollbackController, StateEstimate,
+                     ThumbnailInfo, TrackingState, PixelPoint, AttitudeEstimate, StereoEstimate,
+                     SelectTemplate, SetHeadingControl>;
+
+}  // namespace vireo::protocol::testing
