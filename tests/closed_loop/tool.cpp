@@ -53,10 +53,11 @@ int main(int argc, char** argv) {
     } else if (!a.empty() && a[0] != '-' && scenario.empty()) {
       scenario = a;
     } else {
-      std::cerr << "usage: vireo-closed-loop SCENARIO [--duration S] [--heading on|off|auto] "
-                   "[--seed N] [--csv FILE] [--chart FILE.png] [--controllers DIR] "
-                   "[--select-at S] [--box-scale K] [--latency-frames N] [--no-latency-compensation]\n"
-                   "  --heading auto (default): on for the manual pilot, off otherwise\n";
+      std::cerr
+          << "usage: vireo-closed-loop SCENARIO [--duration S] [--heading on|off|auto] "
+             "[--seed N] [--csv FILE] [--chart FILE.png] [--controllers DIR] "
+             "[--select-at S] [--box-scale K] [--latency-frames N] [--no-latency-compensation]\n"
+             "  --heading auto (default): on for the manual pilot, off otherwise\n";
       return a == "--help" ? 0 : 2;
     }
   }
