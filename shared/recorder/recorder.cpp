@@ -17,17 +17,41 @@ constexpr auto kIdleWake = std::chrono::milliseconds(50);  // checks the chunk's
 std::string schema_name(const protocol::Message& m) {
   return std::string("vireo.") + protocol::to_string(protocol::type_of(m));
 }
+std::string schema_name(const LogEvent&) {
+  return "vireo.event";
+}
+std::string schema_name(const CompressedImage&) {
+  return std::string(kCompressedImageSchema);
+}
 
-flightlog::Bytes schema_text(const protocol::Message& m) {
+logjson::Json schema(const protocol::Message& m) {
   const std::string name = schema_name(m);
-  const std::string text = std::visit(
+  return std::visit(
       [&](const auto& v) {
         using T = std::decay_t<decltype(v)>;
-        return logjson::dump(
-            logjson::json_schema<T>(name, "Vireo link message " + name + " (docs/protocol.md)"));
+        return logjson::json_schema<T>(name, "Vireo link message " + name + " (docs/protocol.md)");
       },
       m);
-  return {text.begin(), text.end()};
+}
+logjson::Json schema(const LogEvent&) {
+  return logjson::json_schema<LogEvent>("vireo.event", "Vireo flight event (docs/log-format.md)");
+}
+logjson::Json schema(const CompressedImage&) {
+  return compressed_image_schema();
+}
+
+std::string text(const protocol::Message& m, std::int64_t) {
+  return std::visit([](const auto& v) { return logjson::dump(logjson::to_json(v)); }, m);
+}
+std::string text(const LogEvent& e, std::int64_t) {
+  return logjson::dump(logjson::to_json(e));
+}
+std::string text(const CompressedImage& image, std::int64_t log_time_ns) {
+  return logjson::dump(to_json(image, log_time_ns));
+}
+
+flightlog::Bytes bytes_of(const std::string& s) {
+  return {s.begin(), s.end()};
 }
 
 }  // namespace
@@ -70,6 +94,19 @@ Recorder::~Recorder() {
 
 void Recorder::record(std::string_view topic, std::int64_t log_time_ns,
                       const protocol::Message& message) {
+  enqueue(topic, log_time_ns, message);
+}
+
+void Recorder::record_event(std::int64_t log_time_ns, LogEvent event) {
+  enqueue(kEventsTopic, log_time_ns, std::move(event));
+}
+
+void Recorder::record_image(std::string_view topic, std::int64_t log_time_ns,
+                            CompressedImage image) {
+  enqueue(topic, log_time_ns, std::move(image));
+}
+
+void Recorder::enqueue(std::string_view topic, std::int64_t log_time_ns, Payload payload) {
   std::lock_guard lock(mutex_);
   if (log_time_ns <= 0) {
     ++stats_.dropped_bad_time;
@@ -78,7 +115,7 @@ void Recorder::record(std::string_view topic, std::int64_t log_time_ns,
   } else if (queue_.size() >= options_.queue_capacity) {
     ++stats_.dropped_full;
   } else {
-    queue_.push_back(Item{std::string(topic), log_time_ns, message});
+    queue_.push_back(Item{std::string(topic), log_time_ns, std::move(payload)});
     wake_.notify_one();
   }
 }
@@ -86,12 +123,15 @@ void Recorder::record(std::string_view topic, std::int64_t log_time_ns,
 void Recorder::attach(std::string name, std::string media_type, std::int64_t log_time_ns,
                       std::vector<std::uint8_t> data) {
   flightlog::Attachment a;
-  a.log_time_ns = a.create_time_ns =
-      static_cast<std::uint64_t>(std::max<std::int64_t>(log_time_ns, 1));
+  a.log_time_ns = a.create_time_ns = static_cast<std::uint64_t>(log_time_ns);
   a.name = std::move(name);
   a.media_type = std::move(media_type);
   a.data = std::move(data);
   std::lock_guard lock(mutex_);
+  if (log_time_ns <= 0) {
+    ++stats_.dropped_bad_time;
+    return;
+  }
   if (!stats_.error.empty() || closing_) {
     ++stats_.dropped_failed;
     return;
@@ -155,23 +195,22 @@ void Recorder::run() {
 bool Recorder::write(Item& item) {
   auto it = channels_.find(item.topic);
   if (it == channels_.end()) {
-    const std::size_t type = item.message.index();
-    auto s = schemas_.find(type);
+    const std::string name = std::visit([](const auto& p) { return schema_name(p); }, item.payload);
+    auto s = schemas_.find(name);
     if (s == schemas_.end()) {
-      s = schemas_
-              .emplace(type, writer_.add_schema(schema_name(item.message), "jsonschema",
-                                                schema_text(item.message)))
-              .first;
+      const std::string doc =
+          std::visit([](const auto& p) { return logjson::dump(schema(p)); }, item.payload);
+      s = schemas_.emplace(name, writer_.add_schema(name, "jsonschema", bytes_of(doc))).first;
     }
     it = channels_.emplace(item.topic, writer_.add_channel(item.topic, "json", s->second)).first;
   }
-  const std::string text =
-      std::visit([](const auto& v) { return logjson::dump(logjson::to_json(v)); }, item.message);
+  const std::string json =
+      std::visit([&](const auto& p) { return text(p, item.log_time_ns); }, item.payload);
   flightlog::Message m;
   m.channel_id = it->second;
   m.sequence = sequence_[it->second]++;
   m.log_time_ns = m.publish_time_ns = static_cast<std::uint64_t>(item.log_time_ns);
-  m.data.assign(text.begin(), text.end());
+  m.data.assign(json.begin(), json.end());
   const std::uint64_t before = bytes_;
   writer_.write_message(m);
   // The writer closed a chunk itself (its size or log-time span): put it on the disk now; this

@@ -35,6 +35,7 @@
 #include "base/result.h"
 #include "flightlog/writer.h"
 #include "protocol/schema.h"
+#include "recorder/log_records.h"
 
 namespace vireo::recorder {
 
@@ -67,7 +68,12 @@ class Recorder {
   /// Queues `message` on `topic` (its channel is made at the first message). Never blocks on
   /// the disk.
   void record(std::string_view topic, std::int64_t log_time_ns, const protocol::Message& message);
-  /// Queues a file to keep whole in the log (a controller definition as it was installed).
+  /// Queues an event on kEventsTopic.
+  void record_event(std::int64_t log_time_ns, LogEvent event);
+  /// Queues an image on `topic` (foxglove.CompressedImage, stamped with the log time).
+  void record_image(std::string_view topic, std::int64_t log_time_ns, CompressedImage image);
+  /// Queues a file to keep whole in the log (a controller definition as it was installed); a log
+  /// time of 0 or less is refused and counted like a message's.
   void attach(std::string name, std::string media_type, std::int64_t log_time_ns,
               std::vector<std::uint8_t> data);
   /// Writes what is queued, the summary and the footer, and closes the file. Idempotent.
@@ -77,14 +83,16 @@ class Recorder {
   const std::filesystem::path& file() const { return file_; }
 
  private:
+  using Payload = std::variant<protocol::Message, LogEvent, CompressedImage>;
   struct Item {
     std::string topic;
     std::int64_t log_time_ns = 0;
-    protocol::Message message;
+    Payload payload;
   };
   using Work = std::variant<Item, flightlog::Attachment>;
 
   Recorder(const std::filesystem::path& file, std::FILE* out, RecorderOptions options);
+  void enqueue(std::string_view topic, std::int64_t log_time_ns, Payload payload);
   void run();
   /// False when the recording failed on it.
   bool write(Item& item);
@@ -111,7 +119,7 @@ class Recorder {
   flightlog::Writer writer_;  ///< after what its sink uses
   // The thread's own.
   std::map<std::string, std::uint16_t, std::less<>> channels_;  ///< topic -> channel id
-  std::map<std::size_t, std::uint16_t> schemas_;                ///< Message index -> schema id
+  std::map<std::string, std::uint16_t, std::less<>> schemas_;   ///< schema name -> id
   std::map<std::uint16_t, std::uint32_t> sequence_;             ///< per channel
   std::optional<std::chrono::steady_clock::time_point> chunk_opened_;
 

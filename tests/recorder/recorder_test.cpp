@@ -222,9 +222,91 @@ TEST(Recorder, ALogTimeOfZeroIsRefusedAndCounted) {
   rec->record("/vireo/tracking", 0, tracking(0));
   rec->record("/vireo/tracking", -5, tracking(0));
   rec->record("/vireo/tracking", 7, tracking(0));
+  rec->attach("controllers/pan.v1.json", "application/json", 0, {1, 2});
   rec->close();
-  EXPECT_EQ(rec->stats().dropped_bad_time, 2u);
+  EXPECT_EQ(rec->stats().dropped_bad_time, 3u);
   EXPECT_EQ(rec->stats().written, 1u);
+  const auto f = flightlog::read_indexed(read_bytes(dir.path / "t.mcap"));
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  EXPECT_TRUE(f->attachment_indexes.empty());
+}
+
+// Events and images go on channels of their own schemas: "vireo.event" read back field for
+// field, and foxglove.CompressedImage with the log time as its timestamp and the bytes exact.
+TEST(Recorder, EventsAndImagesReadBackWithTheirSchemas) {
+  TempDir dir;
+  const fs::path file = dir.path / "events.mcap";
+  auto rec = open(file);
+  ASSERT_TRUE(rec);
+  LogEvent selected;
+  selected.kind = "template_selected";
+  selected.text = "template selected on cam_track at 301,220 36x36";
+  selected.camera = "cam_track";
+  selected.frame_stamp_ns = 500'000'000;
+  selected.x_px = 301;
+  selected.y_px = 220;
+  selected.width_px = selected.height_px = 36;
+  selected.command_id = 7;
+  selected.command = "select_template";
+  selected.result = "applied";
+  rec->record_event(1'234'567'891'000'000'000, selected);
+  std::vector<std::uint8_t> jpeg(9'001);
+  for (std::size_t i = 0; i < jpeg.size(); ++i) jpeg[i] = static_cast<std::uint8_t>(i * 7 + 3);
+  rec->record_image("/thumbnail", 1'234'567'891'250'000'001, {"cam_omni", "jpeg", jpeg});
+  rec->close();
+
+  const auto f = flightlog::read_indexed(read_bytes(file));
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  ASSERT_EQ(f->channels.size(), 2u);
+  ASSERT_EQ(f->messages.size(), 2u);
+  std::map<std::string, const flightlog::Message*> by_topic;
+  for (const auto& m : f->messages) {
+    for (const auto& c : f->channels) {
+      if (c.id != m.channel_id) continue;
+      by_topic[c.topic] = &m;
+      EXPECT_EQ(f->schemas.at(c.schema_id - 1).name,
+                c.topic == "/events" ? "vireo.event" : "foxglove.CompressedImage");
+    }
+  }
+  ASSERT_TRUE(by_topic.count("/events") && by_topic.count("/thumbnail"));
+  const auto* e = by_topic["/events"];
+  const auto back =
+      logjson::from_json<LogEvent>(logjson::Json::parse(e->data.begin(), e->data.end()));
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(*back, selected);
+  const auto* t = by_topic["/thumbnail"];
+  const auto image = logjson::Json::parse(t->data.begin(), t->data.end());
+  EXPECT_EQ(image["timestamp"]["sec"], 1'234'567'891);
+  EXPECT_EQ(image["timestamp"]["nsec"], 250'000'001);
+  EXPECT_EQ(image["frame_id"], "cam_omni");
+  EXPECT_EQ(image["format"], "jpeg");
+  std::vector<std::uint8_t> decoded;
+  ASSERT_TRUE(base64_decode(image["data"].get<std::string>(), decoded));
+  EXPECT_EQ(decoded, jpeg);
+}
+
+TEST(Base64, MatchesRfc4648AndRefusesWhatIsNotBase64) {
+  const std::pair<std::string, std::string> vectors[] = {{"", ""},
+                                                         {"f", "Zg=="},
+                                                         {"fo", "Zm8="},
+                                                         {"foo", "Zm9v"},
+                                                         {"foob", "Zm9vYg=="},
+                                                         {"fooba", "Zm9vYmE="},
+                                                         {"foobar", "Zm9vYmFy"}};
+  for (const auto& [plain, coded] : vectors) {
+    EXPECT_EQ(base64_encode({plain.begin(), plain.end()}), coded);
+    std::vector<std::uint8_t> back;
+    ASSERT_TRUE(base64_decode(coded, back)) << coded;
+    EXPECT_EQ(std::string(back.begin(), back.end()), plain);
+  }
+  std::vector<std::uint8_t> all(256);
+  for (int i = 0; i < 256; ++i) all[i] = static_cast<std::uint8_t>(255 - i);
+  std::vector<std::uint8_t> back;
+  ASSERT_TRUE(base64_decode(base64_encode(all), back));
+  EXPECT_EQ(back, all);
+  for (const char* bad : {"Zg=", "Z===", "Zm=v", "Zg==Zg==", "Zm9*", "Zm9v\n"}) {
+    EXPECT_FALSE(base64_decode(bad, back)) << bad;
+  }
 }
 
 }  // namespace
