@@ -21,6 +21,8 @@ if(NOT VIREO_WITH_SIM)
   return()
 endif()
 
+# Helpers any test may link (tests/support: the @mcap/core check of the flight logs).
+add_subdirectory(support)
 add_subdirectory(geometry)
 add_subdirectory(protocol)
 add_subdirectory(transport)
