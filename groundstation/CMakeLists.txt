@@ -1,6 +1,7 @@
 # The Qt6 ground station: link/ (the io thread and the Link, handed to Qt through queued signals),
 # live/ (the thumbnail view and its controls), charts/ (attitude and altitude against time),
-# attitude/, stereo/, tracking/ (the estimators' panels and overlays), app/ (the window, its docks
+# attitude/, stereo/, tracking/ (the estimators' panels and overlays), recording/ (everything
+# received and every operator action into MCAP), app/ (the window, its docks
 # and dialogs) and a thin main.
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Charts)
 set(CMAKE_AUTOMOC ON)
@@ -11,6 +12,7 @@ add_subdirectory(charts)
 add_subdirectory(attitude)
 add_subdirectory(stereo)
 add_subdirectory(tracking)
+add_subdirectory(recording)
 add_subdirectory(app)
 
 vireo_executable(vireo-groundstation SOURCES main.cpp DEPS vireo::gsapp)

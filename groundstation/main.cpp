@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(VIREO_VERSION));
 
   gsapp::MainWindow window;
+  window.setRecording(!parsed.options->no_record,
+                      QString::fromStdString(parsed.options->record_dir));
   window.show();
   if (!parsed.options->panel.empty())
     window.showPanel(QString::fromStdString(parsed.options->panel));

@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <cassert>
 
 #include "fuzzy_io/formats.h"
@@ -67,6 +68,7 @@ base::Result<std::unique_ptr<ControllerSet>, std::string> ControllerSet::create(
     const std::uint64_t version = controller->version();
     e.running_sha = sha256(text->second);
     e.sha_by_version[version] = e.running_sha;
+    e.file_by_version[version] = text->second;
     e.slot = std::make_unique<fuzzy::ControllerSlot>(std::move(*controller));
     set->entries_.emplace(slot, std::move(e));
   }
@@ -102,6 +104,12 @@ base::Result<std::uint64_t, std::string> ControllerSet::install(std::string_view
   std::lock_guard lock(mutex_);
   e->running_sha = sha256(json);
   e->sha_by_version[*version] = e->running_sha;
+  e->file_by_version[*version] = std::string(json);
+  // Only the versions the slot can still run again keep their file.
+  const auto held = e->slot->history();
+  std::erase_if(e->file_by_version, [&](const auto& kv) {
+    return kv.first != *version && std::find(held.begin(), held.end(), kv.first) == held.end();
+  });
   return *version;
 }
 
@@ -115,6 +123,15 @@ base::Result<std::uint64_t, std::string> ControllerSet::rollback(std::string_vie
   std::lock_guard lock(mutex_);
   e->running_sha = e->sha_by_version[*running];
   return *running;
+}
+
+std::optional<std::string> ControllerSet::file(std::string_view slot, std::uint64_t version) const {
+  const Entry* e = find(slot);
+  if (!e) return std::nullopt;
+  std::lock_guard lock(mutex_);
+  auto it = e->file_by_version.find(version);
+  if (it == e->file_by_version.end()) return std::nullopt;
+  return it->second;
 }
 
 std::vector<SlotStatus> ControllerSet::status() const {

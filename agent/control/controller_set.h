@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,11 +56,15 @@ class ControllerSet {
   base::Result<std::uint64_t, std::string> rollback(std::string_view slot, std::uint64_t version);
 
   std::vector<SlotStatus> status() const;
+  /// The file text `version` of `slot` was installed from, while the slot holds that version
+  /// (running or in its history).
+  std::optional<std::string> file(std::string_view slot, std::uint64_t version) const;
 
  private:
   struct Entry {
     std::unique_ptr<fuzzy::ControllerSlot> slot;
     std::map<std::uint64_t, Sha256> sha_by_version;
+    std::map<std::uint64_t, std::string> file_by_version;  ///< only versions the slot holds
     Sha256 running_sha{};
   };
   ControllerSet() = default;

@@ -1,10 +1,10 @@
 vireo_library(runtime
   SOURCES agent.cpp agent_link.cpp attitude_loop.cpp controller_files.cpp csv_file.cpp
-          guarded.cpp loop_meter.cpp loop_worker.cpp options.cpp process_stats.cpp
+          flight_log.cpp guarded.cpp loop_meter.cpp loop_worker.cpp options.cpp process_stats.cpp
           servo_geometry.cpp source_pump.cpp stereo_loop.cpp telemetry.cpp telemetry_publisher.cpp
           tracking_loop.cpp vision_loops.cpp
   DEPS vireo::link vireo::io vireo::control vireo::tracking vireo::attitude vireo::stereo
-       CLI11::CLI11
+       vireo::recorder CLI11::CLI11
   PRIVATE_DEPS vireo::fuzzy_io opencv_imgproc)
 # The simulator is one source among the others, and optional (VIREO_WITH_SIM).
 if(VIREO_WITH_SIM)

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "io/sources.h"
+#include "protocol/thumbnail.h"
 #include "runtime/controller_files.h"
 #include "runtime/guarded.h"
 #include "runtime/simulator_source.h"
@@ -100,6 +101,7 @@ int Agent::run() {
   }
   controllers_ = std::move(*controllers);
   if (const int code = open_link(); code != 0) return code;
+  if (const int code = open_flight_log(); code != 0) return code;
   for (const control::SlotStatus& s : controllers_->status()) {
     log("controller " + s.slot + ": version " + std::to_string(s.version) + " (sha256 " +
         control::hex(s.sha256, 4) + ") from " + options_.controllers_dir.string());
@@ -111,8 +113,61 @@ int Agent::run() {
   run_io();
   if (pump_) pump_->stop();
   if (link_) link_->log_summary();
+  if (flight_log_) {
+    std::string why;
+    {
+      std::lock_guard lock(stop_mutex_);
+      why = stop_reason_;
+    }
+    flight_log_->close(why);
+    const protocol::RecordingStatus r = flight_log_->status();
+    log("flight log " + r.file + ": " + std::to_string(r.messages) + " messages, " +
+        std::to_string(r.bytes) + " bytes" +
+        (r.dropped ? ", " + std::to_string(r.dropped) + " dropped" : std::string()) +
+        (r.error.empty() ? std::string() : "; " + r.error));
+  }
   log("stopped");
   return exit_code_;
+}
+
+int Agent::open_flight_log() {
+  // A size limit on the process (ulimit -f) must fail the log's writes, not kill the flight.
+  std::signal(SIGXFSZ, SIG_IGN);
+  const auto file = flight_log_path(options_, std::chrono::system_clock::now());
+  if (!file) {
+    log("no flight log (--no-log)");
+    return 0;
+  }
+  FlightLog::Identity id;
+  id.agent_version = options_.version;
+  id.command_line = options_.command_line;
+  id.source = options_.source;
+  id.scenario = options_.scenario;
+  id.seed = options_.seed;
+  if (key_) {
+    const std::string_view bytes(reinterpret_cast<const char*>(key_->data()), key_->size());
+    id.key_id = control::hex(control::sha256(bytes), 8);
+  }
+  auto opened = FlightLog::open(*file, id);
+  if (!opened) {
+    if (options_.log_file) {
+      std::fprintf(stderr, "vireo-agent: --log: %s\n", opened.error().c_str());
+      return 2;
+    }
+    log_problem_ = opened.error();
+    log("warning: no flight log: " + log_problem_ +
+        " (the flight goes on; --log-dir picks "
+        "another folder)");
+    return 0;
+  }
+  flight_log_ = std::move(*opened);
+  log("flight log: " + flight_log_->file().string());
+  for (const control::SlotStatus& s : controllers_->status()) {
+    flight_log_->controller(s.slot, s.version, control::hex(s.sha256),
+                            controllers_->file(s.slot, s.version),
+                            "from " + options_.controllers_dir.string());
+  }
+  return 0;
 }
 
 int Agent::open_link() {
@@ -125,13 +180,18 @@ int Agent::open_link() {
                       [this](const std::string& line) { log(line); });
   if (!opened) return opened.error();
   link_ = std::move(*opened);
+  link_->on_command_done = [this](const Command& c, const std::string& outcome) {
+    on_command_done(c, outcome);
+  };
   return 0;
 }
 
 void Agent::watch_for_stop(bool source_times_duration) {
   signals_.async_wait([this](const boost::system::error_code& error, int signal) {
     if (error) return;
-    log(std::string("stopping on ") + (signal == SIGINT ? "SIGINT" : "SIGTERM"));
+    const std::string why = std::string("stopping on ") + (signal == SIGINT ? "SIGINT" : "SIGTERM");
+    log(why);
+    set_stop_reason(why);
     request_stop();
   });
   if (options_.duration_s > 0 && !source_times_duration) {
@@ -140,6 +200,7 @@ void Agent::watch_for_stop(bool source_times_duration) {
     duration_timer_.async_wait([this](const boost::system::error_code& error) {
       if (error) return;
       log("duration reached");
+      set_stop_reason("duration reached");
       request_stop();
     });
   }
@@ -158,13 +219,29 @@ void Agent::start_source(SourcePump::Factory factory, bool source_times_duration
     boost::asio::post(io_, [this, bytes = std::move(bytes)] { deliver_thumbnail(bytes); });
   };
   pump_ = std::make_unique<SourcePump>(
-      std::move(factory), pc, [this](const std::string& line) { log(line); },
+      std::move(factory), pc,
+      [this](const std::string& line) {
+        log(line);
+        std::lock_guard lock(stop_mutex_);
+        if (line.rfind("vireo-agent: ", 0) == 0) last_source_error_ = line.substr(13);
+        if (line == "duration reached") stop_reason_ = line;
+      },
       [this](int code) {
         if (code != 0) exit_code_ = code;  // keeps on_close's 1 after a clean end
+        std::lock_guard lock(stop_mutex_);
+        if (flight_log_ && (code != 0 || stop_reason_ != "duration reached")) {
+          recorder::LogEvent e;
+          e.kind = code == 0 ? "source_ended" : "source_failed";
+          e.reason = code == 0 ? "" : last_source_error_;
+          e.text = code == 0 ? "the source ended" : "the source failed: " + last_source_error_;
+          stop_reason_ = e.text;
+          flight_log_->event(std::move(e));
+        }
         request_stop();
       });
   pump_->on_open = [this](sensor::FrameSource& source) {
     telemetry_.open(source);
+    if (flight_log_) flight_log_->source_opened(source);
     return loops_.open(source, *controllers_);
   };
   pump_->on_event = [this](const sensor::Event& e) { on_source_event(e); };
@@ -200,6 +277,11 @@ void Agent::request_stop() {
 
 void Agent::on_source_event(const sensor::Event& e) {
   telemetry_.observe(e);
+  if (flight_log_) {
+    const bool state = std::holds_alternative<sensor::OnboardSample>(e) ||
+                       std::holds_alternative<sensor::TruthSample>(e);
+    flight_log_->source_event(e, state ? telemetry_.vehicle_state() : std::nullopt);
+  }
   loops_.dispatch(e);
 }
 
@@ -208,15 +290,73 @@ void Agent::publish(Message m) {
 }
 
 void Agent::deliver(const Message& m) {
+  if (flight_log_) flight_log_->message(m);
   if (link_) link_->broadcast(m);
 }
 
 void Agent::deliver_health(AgentHealth h) {
+  watch_log_and_peers(h);
   if (link_) link_->send_health(std::move(h));
 }
 
 void Agent::deliver_thumbnail(const std::vector<std::uint8_t>& bytes) {
+  if (flight_log_) flight_log_->thumbnail(bytes);
   if (link_) link_->broadcast_transfer(ContentKind::thumbnail_jpeg, bytes);
+}
+
+void Agent::on_command_done(const Command& c, const std::string& outcome) {
+  if (!flight_log_) return;
+  flight_log_->command(c, outcome);
+  if (!outcome.empty()) return;
+  // A new or an earlier controller now runs: the log keeps which file flies from here on.
+  std::string slot;
+  if (c.kind == CommandKind::set_controller) {
+    if (auto b = decode_struct<SetController>(c.body)) slot = b->slot;
+  } else if (c.kind == CommandKind::rollback_controller) {
+    if (auto b = decode_struct<RollbackController>(c.body)) slot = b->slot;
+  }
+  for (const control::SlotStatus& s : controllers_->status()) {
+    if (s.slot != slot) continue;
+    flight_log_->controller(s.slot, s.version, control::hex(s.sha256),
+                            controllers_->file(s.slot, s.version),
+                            c.kind == CommandKind::set_controller ? "installed" : "rolled back to");
+  }
+}
+
+void Agent::watch_log_and_peers(const AgentHealth& h) {
+  RecordingStatus r;
+  if (flight_log_) {
+    r = flight_log_->status();
+  } else {
+    r.state = log_problem_.empty() ? 0 : 2;
+    r.error = log_problem_;
+  }
+  if (flight_log_ && r.state == 2 && !warned_log_stopped_) {
+    warned_log_stopped_ = true;
+    log("warning: " + r.error + "; the flight goes on without a log");
+  }
+  // The message's bounds: the file's tail, the error's start.
+  if (r.file.size() > 200) r.file = "..." + r.file.substr(r.file.size() - 197);
+  if (r.error.size() > 200) r.error.resize(200);
+  if (link_) link_->broadcast(r);
+  if (!flight_log_) return;
+  flight_log_->message(r);
+  AgentHealth logged = h;
+  if (link_) {
+    logged.commands_applied = link_->commands_applied();
+    logged.link = link_->first_live_peer_counters();
+    for (const auto& [who, alive] : link_->peer_liveness()) {
+      auto [it, fresh] = peer_alive_.try_emplace(who, alive);
+      if (fresh ? alive : it->second != alive) flight_log_->peer(who, alive);
+      it->second = alive;
+    }
+  }
+  flight_log_->message(logged);
+}
+
+void Agent::set_stop_reason(const std::string& why) {
+  std::lock_guard lock(stop_mutex_);
+  stop_reason_ = why;
 }
 
 }  // namespace vireo::runtime

@@ -5,11 +5,11 @@
 /// (vision_loops.h) and the telemetry (telemetry.h, telemetry_publisher.h). Stops cleanly on
 /// SIGINT/SIGTERM, after --duration, or when the source ends.
 ///
-/// Everything the agent takes in or sends out passes through one of its funnels, which is where a
-/// flight logger (issue 17) subscribes: on_source_event() sees every event of the source (source
+/// Everything the agent takes in or sends out passes through one of its funnels, which is where the
+/// flight log (flight_log.h) subscribes: on_source_event() sees every event of the source (source
 /// thread), deliver() every estimate and state broadcast, deliver_health() every AgentHealth and
-/// deliver_thumbnail() every thumbnail (I/O thread). Commands and their acks pass through
-/// AgentLink::apply (I/O thread).
+/// deliver_thumbnail() every thumbnail (I/O thread). Commands and their outcomes come from
+/// AgentLink::on_command_done (I/O thread).
 ///
 /// Thread-safety: construct and run() on one thread (the main thread, which joins the I/O thread);
 /// request_stop() from any thread.
@@ -22,7 +22,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +33,7 @@
 #include "protocol/auth.h"
 #include "protocol/schema.h"
 #include "runtime/agent_link.h"
+#include "runtime/flight_log.h"
 #include "runtime/options.h"
 #include "runtime/source_pump.h"
 #include "runtime/telemetry.h"
@@ -60,6 +63,10 @@ class Agent {
   /// Checks --source (scenario, dataset, device) and returns what the pump will open; an error
   /// is one line for the operator.
   base::Result<SourcePump::Factory, std::string> prepare_source();
+  /// The flight log unless --no-log, with the controllers it starts with; 0 or the exit code.
+  /// A dated default that cannot be made is a warning (the flight goes on without it); a --log
+  /// FILE that cannot be is an error.
+  int open_flight_log();
   /// The link unless --no-link; 0 or the exit code (logged).
   int open_link();
   /// SIGINT, SIGTERM and (unless the source's clock times the run) --duration stop the run.
@@ -76,6 +83,13 @@ class Agent {
   void deliver(const protocol::Message& m);
   void deliver_health(protocol::AgentHealth h);
   void deliver_thumbnail(const std::vector<std::uint8_t>& bytes);
+  void on_command_done(const protocol::Command& c, const std::string& outcome);
+  /// With every health message: the RecordingStatus (to the ground stations and the log), the
+  /// console's warning when the log stopped, the link peers' comings and goings, and the health
+  /// itself into the log.
+  void watch_log_and_peers(const protocol::AgentHealth& h);
+  /// Why the run stops, for the log's "stop" event (I/O thread, or the source thread's end).
+  void set_stop_reason(const std::string& why);
 
   AgentOptions options_;
   std::optional<protocol::Key> key_;
@@ -85,6 +99,13 @@ class Agent {
   boost::asio::steady_timer duration_timer_;
   std::int64_t start_ns_ = 0;
   std::unique_ptr<control::ControllerSet> controllers_;
+  std::unique_ptr<FlightLog> flight_log_;   ///< null with --no-log; outlives the threads below
+  std::string log_problem_;                 ///< why there is no log although one was asked for
+  bool warned_log_stopped_ = false;         ///< I/O thread
+  std::map<std::string, bool> peer_alive_;  ///< I/O thread
+  std::mutex stop_mutex_;
+  std::string stop_reason_ = "stopped";  ///< under stop_mutex_
+  std::string last_source_error_;        ///< under stop_mutex_
   Telemetry telemetry_;
   VisionLoops loops_;
   TelemetryPublisher publisher_;

@@ -112,7 +112,30 @@ void AgentLink::log_summary() const {
        std::to_string(t.send_failed) + ")");
 }
 
+std::vector<std::pair<std::string, bool>> AgentLink::peer_liveness() const {
+  std::vector<std::pair<std::string, bool>> out;
+  for (const auto& p : link_->peers()) {
+    out.emplace_back(std::string(to_string(p.role)) + " " + p.endpoint.address().to_string() + ":" +
+                         std::to_string(p.endpoint.port()),
+                     p.alive);
+  }
+  return out;
+}
+
+LinkCounters AgentLink::first_live_peer_counters() const {
+  for (const auto& p : link_->peers()) {
+    if (p.alive) return p.stats.counters;
+  }
+  return {};
+}
+
 std::string AgentLink::apply(const Command& c) {
+  std::string outcome = apply_one(c);
+  if (on_command_done) on_command_done(c, outcome);
+  return outcome;
+}
+
+std::string AgentLink::apply_one(const Command& c) {
   switch (c.kind) {
     case CommandKind::set_health_rate: {
       auto body = decode_struct<SetHealthRate>(c.body);

@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "base/result.h"
@@ -48,12 +49,21 @@ class AgentLink {
                                                             Targets targets, Log log);
   ~AgentLink();
 
+  /// Every command the link let through (authenticated, fresh, for this session), with what
+  /// came of it: "" when applied, else the reason it was refused.
+  std::function<void(const protocol::Command&, const std::string&)> on_command_done;
+
   /// To every live peer.
   void broadcast(const protocol::Message& m);
   void broadcast_transfer(protocol::ContentKind content, const std::vector<std::uint8_t>& data);
   /// To every live peer, each with its own link counters, and the count of commands applied.
   void send_health(protocol::AgentHealth h);
   void stop();
+  std::uint32_t commands_applied() const { return commands_applied_; }
+  /// Each peer ("ground_station 10.0.0.2:47801") and whether it is heard now.
+  std::vector<std::pair<std::string, bool>> peer_liveness() const;
+  /// The link counters as the first live ground station's health carries them (none: zeros).
+  protocol::LinkCounters first_live_peer_counters() const;
   /// What the link saw, one line per peer, unknown sources and the socket: every datagram that
   /// reached the socket is in one of these lines.
   void log_summary() const;
@@ -61,6 +71,7 @@ class AgentLink {
  private:
   AgentLink(Targets targets, Log log);
   std::string apply(const protocol::Command& c);
+  std::string apply_one(const protocol::Command& c);
   std::string apply_controller(const protocol::SetController& c);
   std::string rollback_controller(const protocol::RollbackController& c);
   void keep_transfer(const protocol::Transfer& t);

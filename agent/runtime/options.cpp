@@ -102,6 +102,7 @@ struct CommandLine {
   std::string record;
   std::string estimates;
   std::string select;
+  std::string log;
   CLI::Option* scenario = nullptr;
   CLI::Option* seed_opt = nullptr;
 };
@@ -166,6 +167,13 @@ void add_source_options(CLI::App& app, CommandLine& c) {
   app.add_flag("--heading-control", o.heading_control,
                "start with heading control on: the heading controller turns the vehicle towards "
                "the target (the operator's switch; set_heading_control changes it)");
+  auto* log = app.add_option("--log", c.log,
+                             "the flight log, an MCAP file (docs/log-format.md); never "
+                             "overwritten (default: a dated file in --log-dir)");
+  app.add_option("--log-dir", o.log_dir,
+                 "where the dated flight logs go (default: $VIREO_LOG_DIR, else "
+                 "$XDG_STATE_HOME/vireo/logs, else ~/.local/state/vireo/logs)");
+  app.add_flag("--no-log", o.no_log, "fly without a flight log")->excludes(log);
   app.add_flag("--progress", o.progress,
                "show progress (frames, rate, time left) even when stderr is not a terminal");
 }
@@ -178,6 +186,7 @@ std::string finish(CommandLine& c) {
   if (!c.record.empty()) o.record_dataset = c.record;
   if (!c.estimates.empty()) o.estimates_dir = c.estimates;
   if (!c.select.empty()) o.select = parse_select(c.select).value();
+  if (!c.log.empty()) o.log_file = c.log;
   if (o.source != "sim" && (c.scenario->count() > 0 || c.seed_opt->count() > 0)) {
     return std::string("vireo-agent: ") + (c.scenario->count() > 0 ? "--scenario" : "--seed") +
            " applies only to --source sim (see --help)\n";
@@ -229,6 +238,8 @@ ParseOutcome parse_agent_options(int argc, const char* const* argv, const std::s
     out.text = error;
     return out;
   }
+  c.o.version = version;
+  for (int i = 0; i < argc; ++i) c.o.command_line += (i ? " " : "") + std::string(argv[i]);
   out.options = c.o;
   return out;
 }

@@ -42,6 +42,11 @@ struct AgentOptions {
   std::optional<std::filesystem::path> estimates_dir;  ///< --estimates: one CSV per loop
   std::optional<ScriptedSelect> select;                ///< --select
   bool heading_control = false;  ///< --heading-control: the heading controller may turn the vehicle
+  /// The flight log (runtime/flight_log.h): --log FILE, else a dated file in --log-dir; none
+  /// with --no-log.
+  std::optional<std::filesystem::path> log_file;
+  std::filesystem::path log_dir;
+  bool no_log = false;
 
   std::string listen = "0.0.0.0:47800";
   std::vector<std::string> gs;  ///< ground stations to push to without waiting to hear them
@@ -51,6 +56,9 @@ struct AgentOptions {
   int vehicle_id = 1;
   double health_rate_hz = 10;
   std::optional<std::filesystem::path> gen_key;  ///< write a key and exit
+
+  std::string version;       ///< the agent's, for the flight log's metadata
+  std::string command_line;  ///< as given, likewise
 };
 
 /// What parsing decided: run with options, or exit now with a code and text (help, version,

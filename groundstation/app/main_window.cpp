@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QGuiApplication>
 #include <QInputDialog>
 #include <QKeySequence>
@@ -12,6 +13,7 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QStatusBar>
+#include <QTimer>
 
 #include "app/connection_dialog.h"
 #include "app/event_log.h"
@@ -26,6 +28,8 @@
 #include "live/thumbnail_controls.h"
 #include "live/thumbnail_view.h"
 #include "protocol/codec.h"
+#include "recorder/log_paths.h"
+#include "recording/ground_recording.h"
 #include "stereo/stereo_panel.h"
 #include "tracking/tracking_panel.h"
 
@@ -34,17 +38,30 @@ namespace vireo::gsapp {
 namespace {
 const QString kGeometryKey = QStringLiteral("window/geometry");
 const QString kStateKey = QStringLiteral("window/state");
+const QString kRecordFolderKey = QStringLiteral("recording/folder");
+const QString kRecordOnKey = QStringLiteral("recording/on");
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Vireo ground station"));
   worker_ = new gslink::LinkWorker(this);
+  recording_ = new gsrecording::GroundRecording(*worker_, this);
   live_ = new gslive::LivePanel(this);
   setCentralWidget(live_);
   buildDocks();
   buildMenus();
   status_label_ = new QLabel(tr("not connected"), this);
   statusBar()->addPermanentWidget(status_label_);
+  recording_label_ = new QLabel(this);
+  statusBar()->addPermanentWidget(recording_label_);
+  connect(recording_, &gsrecording::GroundRecording::stateChanged, this,
+          &MainWindow::updateRecordingStatus);
+  connect(worker_, &gslink::LinkWorker::recordingStatusReceived, this,
+          [this](const protocol::RecordingStatus& r) { agent_recording_ = r; });
+  auto* recording_timer = new QTimer(this);
+  connect(recording_timer, &QTimer::timeout, this, &MainWindow::updateRecordingStatus);
+  recording_timer->start(1000);
+  updateRecordingStatus();
 
   connect(worker_, &gslink::LinkWorker::eventLine, this, &MainWindow::log);
   connect(worker_, &gslink::LinkWorker::snapshotReady, this, &MainWindow::onSnapshot);
@@ -177,6 +194,23 @@ void MainWindow::buildMenus() {
     log(QStringLiteral("our link counters reset"));
   });
 
+  QMenu* recording = menuBar()->addMenu(tr("&Recording"));
+  record_action_ = recording->addAction(tr("&Record"));
+  record_action_->setCheckable(true);
+  record_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  connect(record_action_, &QAction::toggled, this,
+          [this](bool on) { on ? startRecording() : stopRecording(); });
+  recording->addAction(tr("Choose &folder..."), this, [this] {
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, tr("Recording folder"), recordingFolder());
+    if (folder.isEmpty()) return;
+    open_settings()->setValue(kRecordFolderKey, folder);
+    record_folder_.clear();
+    log(tr("recording folder: %1").arg(folder));
+    if (recording_->isRecording()) startRecording();  // a new file in the new folder
+    updateRecordingStatus();
+  });
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(link_dock_->toggleViewAction());
   view->addAction(vehicle_dock_->toggleViewAction());
@@ -236,6 +270,63 @@ void MainWindow::startup(const QString& agent, const QString& key_file) {
     openConnectionDialog((given ? tr("Cannot connect: ") : tr("The last connection failed: ")) +
                          error);
   }
+  if (record_at_start_ && open_settings()->value(kRecordOnKey, true).toBool()) startRecording();
+}
+
+void MainWindow::setRecording(bool on, const QString& folder) {
+  record_at_start_ = on;
+  record_folder_ = folder;
+}
+
+QString MainWindow::recordingFolder() const {
+  if (!record_folder_.isEmpty()) return record_folder_;
+  const QString saved = open_settings()->value(kRecordFolderKey).toString();
+  return saved.isEmpty() ? QString::fromStdString(recorder::default_log_dir().string()) : saved;
+}
+
+void MainWindow::startRecording() {
+  const QString error = recording_->start(recordingFolder());
+  if (error.isEmpty()) {
+    log(tr("recording to %1").arg(recording_->file()));
+    open_settings()->setValue(kRecordOnKey, true);
+  } else {
+    log(tr("cannot record: %1").arg(error));
+  }
+  updateRecordingStatus();
+}
+
+void MainWindow::stopRecording() {
+  if (!recording_->isRecording()) return;
+  recording_->stop();
+  log(tr("recording stopped: %1").arg(recording_->file()));
+  open_settings()->setValue(kRecordOnKey, false);
+  updateRecordingStatus();
+}
+
+void MainWindow::updateRecordingStatus() {
+  const bool on = recording_->isRecording();
+  const recorder::RecorderStats s = recording_->stats();
+  const bool failed = on && !s.error.empty();
+  recording_label_->setText((on ? QStringLiteral("\u25CF ") : QString()) +
+                            recording_->statusText());
+  recording_label_->setStyleSheet(on && !failed
+                                      ? QStringLiteral("color: #c0392b; font-weight: bold")
+                                  : failed ? QStringLiteral("color: #d35400")
+                                           : QStringLiteral("color: gray"));
+  recording_label_->setToolTip(
+      on ? tr("%1\n%2 messages, %3 dropped")
+               .arg(recording_->file())
+               .arg(s.written)
+               .arg(s.dropped_full + s.dropped_failed + s.dropped_bad_time)
+         : tr("Recording > Record starts a new file in %1").arg(recordingFolder()) +
+               (agent_recording_ && !agent_recording_->error.empty()
+                    ? QStringLiteral("\n") +
+                          tr("agent: %1").arg(QString::fromStdString(agent_recording_->error))
+                    : QString()));
+  if (record_action_) {
+    const QSignalBlocker block(record_action_);
+    record_action_->setChecked(on);
+  }
 }
 
 QString MainWindow::connectToAgent(const QString& agent, const QString& key_file) {
@@ -254,11 +345,13 @@ void MainWindow::connectToTarget(const gslink::LinkTarget& target) {
   clearLiveData();
   link_panel_->showNotConnected();
   worker_->connectTo(target);
+  recording_->operatorAction(QStringLiteral("connect to ") + target.agent_text);
   setWindowTitle(tr("Vireo ground station - agent %1").arg(target.agent_text));
   status_label_->setText(tr("agent %1").arg(target.agent_text));
 }
 
 void MainWindow::disconnectFromAgent() {
+  recording_->operatorAction(QStringLiteral("disconnect"));
   worker_->disconnectFromAgent();
   link_panel_->showNotConnected();
   clearLiveData();

@@ -10,11 +10,14 @@
 #include <QMainWindow>
 #include <QString>
 
+#include <optional>
+
 #include "link/command_report.h"
 #include "link/link_snapshot.h"
 #include "link/link_target.h"
 #include "protocol/schema.h"
 
+class QAction;
 class QCloseEvent;
 class QDockWidget;
 class QLabel;
@@ -37,6 +40,9 @@ class StereoPanel;
 namespace vireo::gstracking {
 class TrackingPanel;
 }
+namespace vireo::gsrecording {
+class GroundRecording;
+}
 
 namespace vireo::gsapp {
 
@@ -53,7 +59,15 @@ class MainWindow : public QMainWindow {
 
   /// At start: connects to `agent` with `key_file` where given, else to the remembered
   /// connection; opens the connection dialog when neither is complete or the remembered one fails.
+  /// Then starts recording, unless the operator turned it off (remembered) or setRecording() did.
   void startup(const QString& agent, const QString& key_file);
+  /// Before startup(): --no-record (`on` false) and --record-dir (`folder`, "" = as remembered).
+  void setRecording(bool on, const QString& folder);
+  /// Recording > Record: a new dated file in the recording folder, or stop. Remembered.
+  void startRecording();
+  void stopRecording();
+  /// The recording folder: remembered, else recorder::default_log_dir().
+  QString recordingFolder() const;
   /// Validates and (re)connects; remembers the connection when it is valid. Returns "" or the
   /// reason it is not valid (also logged).
   QString connectToAgent(const QString& agent, const QString& key_file);
@@ -81,6 +95,8 @@ class MainWindow : public QMainWindow {
   gsstereo::StereoPanel* stereoPanel() const { return stereo_; }
   gstracking::TrackingPanel* trackingPanel() const { return tracking_; }
   gslink::LinkWorker* linkWorker() const { return worker_; }
+  gsrecording::GroundRecording* recording() const { return recording_; }
+  QLabel* recordingLabel() const { return recording_label_; }
   /// The last command report received (for tests and the status bar).
   const gslink::CommandReport& lastCommandReport() const { return last_report_; }
 
@@ -100,6 +116,7 @@ class MainWindow : public QMainWindow {
   void onCommandReport(const gslink::CommandReport& report);
   void onHealth(const protocol::AgentHealth& health);
   void log(const QString& line);
+  void updateRecordingStatus();
 
   gslink::LinkWorker* worker_ = nullptr;
   VehicleView* vehicle_view_ = nullptr;
@@ -118,6 +135,12 @@ class MainWindow : public QMainWindow {
   QDockWidget* link_dock_ = nullptr;
   QDockWidget* log_dock_ = nullptr;
   QLabel* status_label_ = nullptr;
+  gsrecording::GroundRecording* recording_ = nullptr;
+  QLabel* recording_label_ = nullptr;
+  QAction* record_action_ = nullptr;
+  std::optional<protocol::RecordingStatus> agent_recording_;  ///< the latest from the agent
+  bool record_at_start_ = true;
+  QString record_folder_;  ///< --record-dir; "" = as remembered
   ConnectionDialog* dialog_ = nullptr;
   QByteArray default_state_;
   float last_health_rate_hz_ = 10;

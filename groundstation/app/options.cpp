@@ -22,6 +22,12 @@ OptionsOutcome parse_groundstation_options(int argc, const char* const* argv,
   app.add_option("--camera", o.camera,
                  "the camera to watch (cam_omni, cam_left, cam_right, cam_track); asked for "
                  "once the agent lists it");
+  auto* no_record = app.add_flag("--no-record", o.no_record,
+                                 "do not record this session (default: record into a dated file)");
+  app.add_option("--record-dir", o.record_dir,
+                 "where the dated recordings go (default: as chosen in Recording > Choose "
+                 "folder, else $VIREO_LOG_DIR, else ~/.local/state/vireo/logs)")
+      ->excludes(no_record);
   auto* shot = app.add_option("--screenshot", o.screenshot_file,
                               "save the window as this PNG after --screenshot-after seconds, "
                               "then quit (for docs; run under xvfb-run without a display)");

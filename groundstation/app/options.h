@@ -1,6 +1,7 @@
 /// @file
 /// The ground station's command line: vireo-groundstation [--agent HOST:PORT] [--key FILE]
-/// [--panel NAME] [--camera NAME] [--screenshot FILE.png [--screenshot-after SECONDS]].
+/// [--panel NAME] [--camera NAME] [--no-record | --record-dir DIR]
+/// [--screenshot FILE.png [--screenshot-after SECONDS]].
 #pragma once
 
 #include <optional>
@@ -18,6 +19,8 @@ struct GroundStationOptions {
   /// Save the window to this PNG after `screenshot_after_s` seconds, then quit ("" = no).
   std::string screenshot_file;
   double screenshot_after_s = 5;
+  bool no_record = false;  ///< --no-record
+  std::string record_dir;  ///< --record-dir; "" = as remembered
 };
 
 /// What parsing decided: run with options, or exit now with a code and text (help, version, or a

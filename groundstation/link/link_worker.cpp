@@ -199,6 +199,8 @@ void LinkWorker::start_session(const LinkTarget& target, std::uint64_t generatio
       to_gui(generation, [this, e = *st] { emit stereoEstimateReceived(e); });
     } else if (const auto* tr = std::get_if<protocol::TrackingState>(&in.message)) {
       to_gui(generation, [this, t = *tr] { emit trackingStateReceived(t); });
+    } else if (const auto* rs = std::get_if<protocol::RecordingStatus>(&in.message)) {
+      to_gui(generation, [this, r = *rs] { emit recordingStatusReceived(r); });
     }
   };
   s->link->on_transfer = [this, generation, raw](const link::Endpoint& from,

@@ -78,6 +78,8 @@ class LinkWorker : public QObject {
   void stereoEstimateReceived(const vireo::protocol::StereoEstimate& estimate);
   /// Every TrackingState (tracking camera rate): tracker state, box, controller inputs/outputs.
   void trackingStateReceived(const vireo::protocol::TrackingState& state);
+  /// The agent's flight log (with every AgentHealth): recording, its file, size and drops.
+  void recordingStatusReceived(const vireo::protocol::RecordingStatus& status);
   /// Every thumbnail_jpeg transfer that decoded (header and JPEG, both on the io thread).
   void thumbnailReceived(const vireo::gslink::ThumbnailFrame& frame);
   /// A thumbnail transfer that did not decode, with the reason ("thumbnail: jpeg_bytes 5000 but

@@ -12,6 +12,7 @@ void register_link_metatypes() {
   qRegisterMetaType<vireo::protocol::AttitudeEstimate>("vireo::protocol::AttitudeEstimate");
   qRegisterMetaType<vireo::protocol::StereoEstimate>("vireo::protocol::StereoEstimate");
   qRegisterMetaType<vireo::protocol::TrackingState>("vireo::protocol::TrackingState");
+  qRegisterMetaType<vireo::protocol::RecordingStatus>("vireo::protocol::RecordingStatus");
 }
 
 }  // namespace vireo::gslink

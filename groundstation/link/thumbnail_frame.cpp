@@ -9,8 +9,9 @@ base::Result<ThumbnailFrame, QString> decode_thumbnail_frame(std::span<const std
   if (!thumbnail) return QString::fromStdString(thumbnail.error());
   ThumbnailFrame frame;
   frame.info = std::move(thumbnail.value().info);
-  const auto& jpeg = thumbnail.value().jpeg;
-  frame.image = QImage::fromData(jpeg.data(), static_cast<int>(jpeg.size()), "JPEG");
+  auto jpeg = std::make_shared<const std::vector<std::uint8_t>>(std::move(thumbnail.value().jpeg));
+  frame.image = QImage::fromData(jpeg->data(), static_cast<int>(jpeg->size()), "JPEG");
+  frame.jpeg = std::move(jpeg);
   if (frame.image.isNull()) return QStringLiteral("thumbnail: the JPEG does not decode");
   if (frame.image.width() != frame.info.width || frame.image.height() != frame.info.height) {
     return QStringLiteral("thumbnail: JPEG is %1x%2 but the header says %3x%4")

@@ -7,7 +7,9 @@
 #include <QString>
 
 #include <cstdint>
+#include <memory>
 #include <span>
+#include <vector>
 
 #include "base/result.h"
 #include "protocol/schema.h"
@@ -16,7 +18,8 @@ namespace vireo::gslink {
 
 struct ThumbnailFrame {
   protocol::ThumbnailInfo info;
-  QImage image;                 ///< decoded JPEG, info.width x info.height
+  QImage image;  ///< decoded JPEG, info.width x info.height
+  std::shared_ptr<const std::vector<std::uint8_t>> jpeg;  ///< as it came, for the recording
   std::int64_t arrived_ns = 0;  ///< steady clock (link::steady_now_ns): transfer complete
   float rtt_ms = -1;            ///< the link's RTT then; -1 = unknown
   std::uint32_t transfer_id = 0;

@@ -16,7 +16,7 @@ ByteSink vector_sink(Bytes& out) {
 Writer::Writer(ByteSink sink, WriterOptions options)
     : sink_(std::move(sink)), options_(std::move(options)) {
   emit_bytes(kMagic);
-  emit(Header{options_.profile, options_.library});
+  put(Header{options_.profile, options_.library});
 }
 
 void Writer::emit_bytes(std::span<const uint8_t> bytes) {
@@ -25,7 +25,7 @@ void Writer::emit_bytes(std::span<const uint8_t> bytes) {
   sink_(bytes);
 }
 
-void Writer::emit(const Record& record) {
+void Writer::put(const Record& record) {
   Bytes framed;
   append_record(record, framed);
   emit_bytes(framed);
@@ -101,7 +101,7 @@ void Writer::close_chunk() {
   index.compression = chunk.compression;
   index.compressed_size = chunk.records.size();
   index.uncompressed_size = chunk.uncompressed_size;
-  emit(chunk);
+  put(chunk);
   index.chunk_length = offset_ - index.chunk_start_offset;
   write_message_indexes(index);
   chunk_indexes_.push_back(std::move(index));
@@ -113,7 +113,7 @@ void Writer::write_message_indexes(ChunkIndex& index) {
   const uint64_t start = offset_;
   for (auto& [channel_id, entries] : chunk_.index) {
     index.message_index_offsets[channel_id] = offset_;
-    emit(MessageIndex{channel_id, std::move(entries)});
+    put(MessageIndex{channel_id, std::move(entries)});
   }
   index.message_index_length = offset_ - start;
 }
@@ -127,7 +127,7 @@ void Writer::write_attachment(const Attachment& attachment) {
                         attachment.data.size(),
                         attachment.name,
                         attachment.media_type};
-  emit(attachment);
+  put(attachment);
   index.length = offset_ - index.offset;
   attachment_indexes_.push_back(std::move(index));
   ++statistics_.attachment_count;
@@ -136,7 +136,7 @@ void Writer::write_attachment(const Attachment& attachment) {
 void Writer::write_metadata(const Metadata& metadata) {
   close_chunk();
   MetadataIndex index{offset_, 0, metadata.name};
-  emit(metadata);
+  put(metadata);
   index.length = offset_ - index.offset;
   metadata_indexes_.push_back(std::move(index));
   ++statistics_.metadata_count;
@@ -169,7 +169,7 @@ void Writer::finish() {
   if (finished_) return;
   finished_ = true;
   close_chunk();
-  emit(DataEnd{data_crc_});
+  put(DataEnd{data_crc_});
   const uint64_t summary_start = offset_;
   uint64_t offsets_start = 0;
   Bytes summary = summary_section(summary_start, offsets_start);

@@ -62,7 +62,7 @@ class Writer {
     std::map<uint16_t, std::vector<std::pair<uint64_t, uint64_t>>> index;
   };
 
-  void emit(const Record& record);
+  void put(const Record& record);
   void emit_bytes(std::span<const uint8_t> bytes);
   void add_to_chunk(const Record& record);
   void write_message_indexes(ChunkIndex& index);

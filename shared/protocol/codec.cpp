@@ -22,6 +22,8 @@ const char* to_string(MessageType t) {
       return "attitude_estimate";
     case MessageType::stereo_estimate:
       return "stereo_estimate";
+    case MessageType::recording_status:
+      return "recording_status";
   }
   return "unknown";
 }
@@ -135,6 +137,8 @@ base::Result<Message, DropReason> decode_payload(MessageType type,
       return decode_as<AttitudeEstimate>(payload);
     case MessageType::stereo_estimate:
       return decode_as<StereoEstimate>(payload);
+    case MessageType::recording_status:
+      return decode_as<RecordingStatus>(payload);
   }
   return DropReason::unknown_type;
 }

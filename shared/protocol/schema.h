@@ -27,6 +27,7 @@ enum class MessageType : std::uint8_t {
   tracking_state = 7,
   attitude_estimate = 8,
   stereo_estimate = 9,
+  recording_status = 10,
 };
 
 /// Who sent a datagram. Replay state is kept per (role, vehicle id).
@@ -190,6 +191,29 @@ struct ControllerStatus {
     v("history", history, "", "versions held for rollback");
   }
   bool operator==(const ControllerStatus&) const = default;
+};
+
+/// The agent's flight log (its black box, docs/log-format.md), sent with every AgentHealth (which
+/// has no room left in its datagram).
+struct RecordingStatus {
+  static constexpr MessageType kType = MessageType::recording_status;
+  std::uint8_t state = 0;
+  std::string file;
+  std::uint64_t messages = 0;
+  std::uint64_t dropped = 0;
+  std::uint64_t bytes = 0;
+  std::string error;
+
+  template <class V>
+  void visit(V& v) {
+    v("state", state, "", "0 off (--no-log), 1 recording, 2 stopped on an error");
+    v("file", bounded(file, 200), "", "the log file (a longer path: its last 197 bytes after ...)");
+    v("messages", messages, "", "messages written");
+    v("dropped", dropped, "", "messages the logger could not keep (a full queue or disk)");
+    v("bytes", bytes, "B", "size of the file");
+    v("error", bounded(error, 200), "", "why recording stopped; empty while it runs");
+  }
+  bool operator==(const RecordingStatus&) const = default;
 };
 
 /// Agent health, 10 Hz by default.
@@ -560,7 +584,7 @@ struct StereoEstimate {
 };
 
 using Message = std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState,
-                             TrackingState, AttitudeEstimate, StereoEstimate>;
+                             TrackingState, AttitudeEstimate, StereoEstimate, RecordingStatus>;
 
 /// Enum values a decoder accepts; anything else is a malformed payload.
 constexpr bool is_known(Role r) {

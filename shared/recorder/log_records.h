@@ -29,16 +29,16 @@ inline constexpr std::array<std::string_view, 16> kEventKinds = {
     "source_failed",         // reason: why the source stopped or could not open
     "source_ended",          // the dataset or scenario ran out
     "template_selected",     // camera, frame_stamp_ns, the box
-    "template_released",     // camera
+    "template_released",     // (the command fields)
     "command",               // command_id, command, result, reason
     "controller_installed",  // slot, version, sha256, attachment (the whole file)
-    "probation",             // slot, version, result (kept, rolled_back), reason
     "link_lost",             // text: the peer
     "link_regained",         // text: the peer
     "target_lost",           // camera, frame_stamp_ns
     "target_reacquired",     // camera, frame_stamp_ns
     "log_dropped",           // text: how many messages the logger dropped since the last one
-    "recording_failed",      // reason: why the recording stopped (a full disk)
+    "link_event",            // the ground station's link: connecting, connected, lost, restarted
+    "operator",              // an operator action in the ground station (text)
 };
 
 bool is_event_kind(std::string_view kind);

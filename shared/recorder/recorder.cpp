@@ -140,6 +140,16 @@ void Recorder::attach(std::string name, std::string media_type, std::int64_t log
   wake_.notify_one();
 }
 
+void Recorder::add_metadata(std::string name, flightlog::StringMap metadata) {
+  std::lock_guard lock(mutex_);
+  if (!stats_.error.empty() || closing_) {
+    ++stats_.dropped_failed;
+    return;
+  }
+  queue_.push_back(flightlog::Metadata{std::move(name), std::move(metadata)});
+  wake_.notify_one();
+}
+
 void Recorder::close() {
   if (!out_) return;
   {
@@ -177,7 +187,14 @@ void Recorder::run() {
       } else if (auto* item = std::get_if<Item>(&w)) {
         written += write(*item) ? 1 : 0;
       } else {
-        writer_.write_attachment(std::get<flightlog::Attachment>(w));
+        // Written outside chunks (the writer closes the open one first): on the disk at once.
+        if (auto* a = std::get_if<flightlog::Attachment>(&w)) {
+          writer_.write_attachment(*a);
+        } else {
+          writer_.write_metadata(std::get<flightlog::Metadata>(w));
+        }
+        chunk_opened_.reset();
+        sync();
       }
     }
     // The bound on what a crash loses: the open chunk goes to the disk once it is this old.

@@ -76,6 +76,9 @@ class Recorder {
   /// time of 0 or less is refused and counted like a message's.
   void attach(std::string name, std::string media_type, std::int64_t log_time_ns,
               std::vector<std::uint8_t> data);
+  /// Queues a further metadata record (what is known only once the flight runs: the source's
+  /// cameras, the clock's offset).
+  void add_metadata(std::string name, flightlog::StringMap metadata);
   /// Writes what is queued, the summary and the footer, and closes the file. Idempotent.
   void close();
 
@@ -89,7 +92,7 @@ class Recorder {
     std::int64_t log_time_ns = 0;
     Payload payload;
   };
-  using Work = std::variant<Item, flightlog::Attachment>;
+  using Work = std::variant<Item, flightlog::Attachment, flightlog::Metadata>;
 
   Recorder(const std::filesystem::path& file, std::FILE* out, RecorderOptions options);
   void enqueue(std::string_view topic, std::int64_t log_time_ns, Payload payload);

@@ -135,6 +135,10 @@ const char* name_of<ControllerStatus>() {
   return "ControllerStatus";
 }
 template <>
+const char* name_of<RecordingStatus>() {
+  return "RecordingStatus";
+}
+template <>
 const char* name_of<SetController>() {
   return "SetController";
 }
@@ -213,6 +217,7 @@ std::string schema_markdown() {
   message<TrackingState>(os);
   message<AttitudeEstimate>(os);
   message<StereoEstimate>(os);
+  message<RecordingStatus>(os);
   os << "## Nested structures\n\n";
   table<LinkCounters>(os, "");
   table<LoopStat>(os, "");

@@ -54,3 +54,12 @@ target_compile_definitions(vireo-test-agent-lossy-soak
 # (tests/closed_loop, a target defined after this folder).
 vireo_test(vireo-test-agent-tracking-accuracy SOURCES tracking_accuracy_test.cpp
            DEPS vireo::runtime vireo::sim vireo::text vireo_closed_loop LABELS integration)
+
+# The black box (issue 17): a flight's log, kill -9 and a full disk, on the real agent.
+vireo_test(vireo-test-agent-flight-log SOURCES flight_log_test.cpp
+           DEPS vireo_agent_test_support vireo_test_support vireo::control vireo::flightlog
+                vireo::logjson vireo::recorder
+           LABELS integration)
+target_compile_definitions(vireo-test-agent-flight-log
+  PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers"
+          VIREO_VERSION="${PROJECT_VERSION}")

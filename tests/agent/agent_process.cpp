@@ -5,6 +5,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,6 +53,10 @@ AgentProcess::AgentProcess(const std::vector<std::string>& args, SpawnOptions op
     if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
     ::close_range(3, ~0U, 0);  // the test's sockets and pipes stay with the test
     if (options.umask) ::umask(static_cast<mode_t>(*options.umask));
+    if (options.file_size_limit_bytes) {
+      const rlimit limit{*options.file_size_limit_bytes, *options.file_size_limit_bytes};
+      if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(126);
+    }
     if (options.drop_file_capabilities && ::geteuid() == 0) {
       if (::prctl(PR_CAPBSET_DROP, CAP_DAC_OVERRIDE, 0, 0, 0) != 0 ||
           ::prctl(PR_CAPBSET_DROP, CAP_DAC_READ_SEARCH, 0, 0, 0) != 0) {

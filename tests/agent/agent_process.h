@@ -27,6 +27,8 @@ struct SpawnOptions {
   /// permissions apply to it as to any user (to test an unreadable key file when tests run as
   /// root).
   bool drop_file_capabilities = false;
+  /// RLIMIT_FSIZE for the child, in bytes (a full disk, without a disk to fill).
+  std::optional<std::uint64_t> file_size_limit_bytes;
 };
 
 /// Not thread-safe except where noted; one test thread drives it.

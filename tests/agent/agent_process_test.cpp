@@ -74,7 +74,9 @@ TEST(VireoAgent, UnreadableKeyFileStopsItAtStart) {
   // As root the file would be readable anyway: the child runs without the capabilities that
   // override file permissions.
   const auto r = run_agent({"--key", key.string(), "--listen", "127.0.0.1:0"}, 5s,
-                           SpawnOptions{.umask = std::nullopt, .drop_file_capabilities = true});
+                           SpawnOptions{.umask = std::nullopt,
+                                        .drop_file_capabilities = true,
+                                        .file_size_limit_bytes = std::nullopt});
   if (r.exit_code == 126) GTEST_SKIP() << "cannot drop CAP_DAC_OVERRIDE here: " << r.err;
   expect_key_rejected(r, key, "cannot be read: Permission denied");
 }
@@ -117,8 +119,10 @@ TEST(VireoAgent, GenKeyWritesMode0600AndRefusesToOverwrite) {
   TempDir dir;
   const auto key = dir / "new.key";
   // umask 0: the mode must not depend on the caller's mask.
-  const auto first = run_agent({"--gen-key", key.string()}, 5s,
-                               SpawnOptions{.umask = 0u, .drop_file_capabilities = false});
+  const auto first = run_agent(
+      {"--gen-key", key.string()}, 5s,
+      SpawnOptions{
+          .umask = 0u, .drop_file_capabilities = false, .file_size_limit_bytes = std::nullopt});
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_EQ(mode_of(key), 0600u);
   const std::string text = read_text(key);

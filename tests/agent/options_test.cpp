@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/flight_log.h"
 #include "runtime/options.h"
 
 namespace {
@@ -175,6 +176,38 @@ TEST(ParseAgentOptions, BadSelectSaysWhatTheFormIs) {
   expect_one_line_error({"--no-link", "--select", "cam_track:1,2,0,4@0"},
                         "W and H must be positive");
   expect_one_line_error({"--no-link", "--select", "cam_track:1,2,3,4@-1"}, "SECONDS must be >= 0");
+}
+
+}  // namespace
+
+namespace {
+
+using vireo::runtime::flight_log_path;
+
+// The flight log: on by default into a dated file, --log FILE, --log-dir, --no-log.
+TEST(FlightLogOptions, DefaultIsADatedFileInTheLogDirNamedForTheSource) {
+  const ParseOutcome out = parse({"--no-link", "--source", "sim", "--scenario", "hover"});
+  ASSERT_TRUE(out.options) << out.text;
+  EXPECT_FALSE(out.options->no_log);
+  EXPECT_EQ(out.options->version, "1.2.3");
+  EXPECT_EQ(out.options->command_line, "vireo-agent --no-link --source sim --scenario hover");
+  auto o = *out.options;
+  o.log_dir = "/var/log/vireo";
+  // 2026-12-22 00:01:57 UTC.
+  const auto at = std::chrono::system_clock::from_time_t(1797897717);
+  EXPECT_EQ(flight_log_path(o, at), "/var/log/vireo/2026-12-22T00-01-57Z_agent_sim-hover.mcap");
+  o.source = "dataset:/data/flights/run 3/";
+  EXPECT_EQ(flight_log_path(o, at)->filename(), "2026-12-22T00-01-57Z_agent_dataset-run_3.mcap");
+}
+
+TEST(FlightLogOptions, LogFileAndNoLog) {
+  const ParseOutcome file = parse({"--no-link", "--log", "/tmp/f.mcap"});
+  ASSERT_TRUE(file.options) << file.text;
+  EXPECT_EQ(flight_log_path(*file.options, {}), "/tmp/f.mcap");
+  const ParseOutcome none = parse({"--no-link", "--no-log"});
+  ASSERT_TRUE(none.options) << none.text;
+  EXPECT_EQ(flight_log_path(*none.options, {}), std::nullopt);
+  expect_one_line_error({"--no-link", "--no-log", "--log", "f.mcap"}, "--no-log");
 }
 
 }  // namespace

@@ -264,3 +264,34 @@ TEST(Servoing, ASwappedControllerIsUsedFromTheNextTick) {
 
 }  // namespace
 }  // namespace vireo::control
+
+namespace vireo::control {
+namespace {
+
+// The exact file of every version a slot holds can be asked for (the tuner starts from what
+// flies; the flight log attaches it); a version rolled out of the history has none.
+TEST(ControllerSetFiles, EveryHeldVersionGivesBackItsExactFile) {
+  auto set = defaults();
+  const std::string v1 = read_text("pan.json");
+  EXPECT_EQ(set->file("pan", 1), v1);
+  EXPECT_EQ(set->file("pan", 2), std::nullopt);
+  EXPECT_EQ(set->file("yaw", 1), std::nullopt);
+  std::string v2 = v1;
+  v2.replace(v2.find("\"version\": 1"), 12, "\"version\": 2");
+  ASSERT_TRUE(set->install("pan", v2).ok());
+  EXPECT_EQ(set->file("pan", 2), v2);
+  EXPECT_EQ(set->file("pan", 1), v1);
+  ASSERT_TRUE(set->rollback("pan", 1).ok());
+  EXPECT_EQ(set->file("pan", 2), v2);
+  // The slot keeps 32 versions: after 40 more installs version 1 is gone, and its file too.
+  for (int v = 3; v < 43; ++v) {
+    std::string next = v1;
+    next.replace(next.find("\"version\": 1"), 12, "\"version\": " + std::to_string(v));
+    ASSERT_TRUE(set->install("pan", next).ok());
+  }
+  EXPECT_EQ(set->file("pan", 1), std::nullopt);
+  EXPECT_NE(set->file("pan", 42), std::nullopt);
+}
+
+}  // namespace
+}  // namespace vireo::control

@@ -12,8 +12,8 @@ namespace vireo::protocol::testing {
 using AllStructs =
     ::testing::Types<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState, LoopStat,
                      ReasonCount, LinkCounters, SetHealthRate, CameraDesc, SetThumbnails,
-                     ControllerStatus, SetController, RollbackController, StateEstimate,
-                     ThumbnailInfo, TrackingState, PixelPoint, AttitudeEstimate, StereoEstimate,
-                     SelectTemplate, SetHeadingControl>;
+                     ControllerStatus, RecordingStatus, SetController, RollbackController,
+                     StateEstimate, ThumbnailInfo, TrackingState, PixelPoint, AttitudeEstimate,
+                     StereoEstimate, SelectTemplate, SetHeadingControl>;
 
 }  // namespace vireo::protocol::testing

@@ -133,9 +133,10 @@ TYPED_TEST(CodecEnums, EveryEnumValueOutsideTheKnownOnesFails) {
 
 template <class T>
 class CodecBounds : public ::testing::Test {};
-using WithBounds = ::testing::Types<AgentHealth, Command, CommandAck, Chunk, LoopStat, LinkCounters,
-                                    SetThumbnails, SetController, ThumbnailInfo, TrackingState,
-                                    AttitudeEstimate, StereoEstimate, SelectTemplate>;
+using WithBounds =
+    ::testing::Types<AgentHealth, Command, CommandAck, Chunk, LoopStat, LinkCounters, SetThumbnails,
+                     SetController, ThumbnailInfo, TrackingState, RecordingStatus, AttitudeEstimate,
+                     StereoEstimate, SelectTemplate>;
 TYPED_TEST_SUITE(CodecBounds, WithBounds);
 
 TYPED_TEST(CodecBounds, LengthOverTheBoundFailsWithoutAllocatingIt) {
@@ -216,12 +217,12 @@ TEST(Codec, KnownLayoutOfAHeartbeat) {
 TEST(Codec, EveryMessageTypeDecodesByItsTypeCode) {
   std::mt19937_64 rng(3);
   const Message messages[] = {
-      random_value<Heartbeat>(rng, false),     random_value<AgentHealth>(rng, false),
-      random_value<Command>(rng, false),       random_value<CommandAck>(rng, false),
-      random_value<Chunk>(rng, false),         random_value<VehicleState>(rng, false),
-      random_value<TrackingState>(rng, false), random_value<AttitudeEstimate>(rng, false),
-      random_value<StereoEstimate>(rng, false)};
-  static_assert(std::variant_size_v<Message> == 9, "a new message type needs a line above");
+      random_value<Heartbeat>(rng, false),      random_value<AgentHealth>(rng, false),
+      random_value<Command>(rng, false),        random_value<CommandAck>(rng, false),
+      random_value<Chunk>(rng, false),          random_value<VehicleState>(rng, false),
+      random_value<TrackingState>(rng, false),  random_value<AttitudeEstimate>(rng, false),
+      random_value<StereoEstimate>(rng, false), random_value<RecordingStatus>(rng, false)};
+  static_assert(std::variant_size_v<Message> == 10, "a new message type needs a line above");
   for (const Message& m : messages) {
     const auto bytes = encode_payload(m);
     auto decoded = decode_payload(type_of(m), bytes);
@@ -230,7 +231,7 @@ TEST(Codec, EveryMessageTypeDecodesByItsTypeCode) {
     EXPECT_EQ(*decoded, m);
     EXPECT_STRNE(to_string(type_of(m)), "unknown");
   }
-  for (int raw : {0, 10, 11, 200, 255}) {
+  for (int raw : {0, 11, 12, 200, 255}) {
     auto r = decode_payload(static_cast<MessageType>(raw), encode_payload(messages[0]));
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error(), DropReason::unknown_type) << raw;
@@ -280,6 +281,7 @@ TEST(Frame, SealOpenRoundTripForEveryTypeWithRandomHeaders) {
   frame_round_trip<Command>(rng, auth, 2000);
   frame_round_trip<CommandAck>(rng, auth, 2000);
   frame_round_trip<Chunk>(rng, auth, 2000);
+  frame_round_trip<RecordingStatus>(rng, auth, 2000);
 }
 
 TEST(Frame, HeaderLayoutIsTheDocumentedOne) {

@@ -18,7 +18,7 @@ namespace {
 using testing::random_value;
 
 Message random_message(std::mt19937_64& rng) {
-  switch (rng() % 9) {
+  switch (rng() % 10) {
     case 0:
       return random_value<Heartbeat>(rng);
     case 1:
@@ -35,6 +35,8 @@ Message random_message(std::mt19937_64& rng) {
       return random_value<AttitudeEstimate>(rng);
     case 7:
       return random_value<StereoEstimate>(rng);
+    case 8:
+      return random_value<RecordingStatus>(rng);
     default:
       return random_value<Chunk>(rng);
   }
