@@ -17,8 +17,12 @@ Error chunk_error(const std::string& what) {
 // Streamed so that memory grows with what zstd really produces, never with the size the
 // file claims; output past the claimed size is an error, not a reallocation.
 Result<Bytes> zstd_decompress(const Bytes& compressed, uint64_t uncompressed_size) {
-  std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> dctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
+  // One context per thread, reset per chunk: creating one costs about as much as decompressing
+  // a small chunk (vireo-log reads thousands).
+  thread_local std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> dctx(ZSTD_createDCtx(),
+                                                                         ZSTD_freeDCtx);
   if (!dctx) return chunk_error("zstd: out of memory");
+  ZSTD_DCtx_reset(dctx.get(), ZSTD_reset_session_only);
   Bytes out;
   ZSTD_inBuffer in{compressed.data(), compressed.size(), 0};
   constexpr size_t kStep = 64 * 1024;

@@ -84,19 +84,19 @@ std::string metadata_text(const Log& log) {
     out += "metadata \"" + m.name + "\":\n";
     for (const auto& [key, value] : m.metadata) {
       // Multi-line values (a camera's sensor YAML) are indented under their key.
-      std::string v = value;
-      if (v.find('\n') != std::string::npos) {
+      std::string v = " " + value;
+      if (value.find('\n') != std::string::npos) {
         std::string indented = "\n";
         std::size_t start = 0;
-        while (start < v.size()) {
-          const auto end = v.find('\n', start);
-          indented += "      " + v.substr(start, end - start) + "\n";
-          start = end == std::string::npos ? v.size() : end + 1;
+        while (start < value.size()) {
+          const auto end = value.find('\n', start);
+          indented += "      " + value.substr(start, end - start) + "\n";
+          start = end == std::string::npos ? value.size() : end + 1;
         }
         indented.pop_back();
         v = indented;
       }
-      out += "  " + key + ": " + v + "\n";
+      out += "  " + key + ":" + v + "\n";
     }
   }
   return out;

@@ -34,3 +34,9 @@ add_executable(vireo-bench-control control_bench.cpp)
 target_link_libraries(vireo-bench-control PRIVATE vireo_options vireo::control benchmark::benchmark)
 target_compile_definitions(vireo-bench-control PRIVATE
   VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
+
+# vireo-log on a one-hour recorder log (bars: info <= 1 s, /vehicle_state export >= 1 M msg/s).
+add_executable(vireo-bench-log-read log_read_bench.cpp)
+target_link_libraries(vireo-bench-log-read PRIVATE vireo_options vireo::logread vireo::recorder
+                                                   opencv_core opencv_imgproc opencv_imgcodecs
+                                                   benchmark::benchmark)

@@ -104,7 +104,7 @@ TEST(LogSummary, CountsRatesAndSpanAreWhatWasWritten) {
                       " B  controllers/pan.v3.json\n"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("  sensor.cam_track.yaml: \n      width: 640\n      height: 480\n"),
+  EXPECT_NE(text.find("  sensor.cam_track.yaml:\n      width: 640\n      height: 480\n"),
             std::string::npos)
       << text;
   EXPECT_EQ(text.find("crashed"), std::string::npos);

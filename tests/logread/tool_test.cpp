@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "csv_reader.h"
@@ -41,6 +42,8 @@ TEST(VireoLogTool, InfoEventsExportThumbnailsAndCheckOnAGoodFile) {
   const fs::path file = dir.path / "flight.mcap";
   const Written w = write_log(file);
   const std::string f = file.string();
+  // VIREO_LOGREAD_SAMPLE=PATH keeps a copy (docs/vireo-log.md quotes vireo-log on it).
+  if (const char* keep = std::getenv("VIREO_LOGREAD_SAMPLE")) fs::copy_file(file, keep);
 
   ToolRun info = run("info " + f);
   EXPECT_EQ(info.exit_code, 0) << info.out;
