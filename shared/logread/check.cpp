@@ -29,6 +29,7 @@ class Checker {
       streamed_messages += std::holds_alternative<flightlog::Message>(r);
     }
     auto summary = flightlog::read_summary(bytes_);
+    if (streamed.error) streamed_error_ = streamed.error->message;
     if (streamed.error && summary) {
       problem("streamed reader: " + streamed.error->message);
     } else if (streamed.error) {
@@ -118,11 +119,11 @@ class Checker {
     }
     const std::uint32_t want = std::get<flightlog::DataEnd>(*end).data_section_crc;
     const std::uint32_t crc = flightlog::crc32_of(bytes_.first(start - kDataEndRecordBytes));
-    if (want != 0 && crc != want) {
-      problem("offset " + std::to_string(start - kDataEndRecordBytes) +
-              ": DataEnd record: data_section_crc " + std::to_string(want) +
-              " does not match the data section (" + std::to_string(crc) + ")");
-    }
+    const std::string what = "offset " + std::to_string(start - kDataEndRecordBytes) +
+                             ": DataEnd record: data_section_crc " + std::to_string(want) +
+                             " does not match the data section (" + std::to_string(crc) + ")";
+    // The streamed reader stops at this very problem when nothing before it is wrong.
+    if (want != 0 && crc != want && what != streamed_error_) problem(what);
   }
 
   std::uint64_t check_chunk(const flightlog::ChunkIndex& index, std::span<const std::uint8_t> in) {
@@ -171,6 +172,7 @@ class Checker {
   std::span<const std::uint8_t> bytes_;
   std::map<std::uint16_t, Json> schemas_;
   std::map<std::uint16_t, flightlog::Channel> channels_;
+  std::string streamed_error_;
   CheckReport report_;
 };
 
