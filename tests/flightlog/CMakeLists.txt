@@ -16,3 +16,5 @@ target_compile_definitions(flightlog_rebuilt_suite_test
 vireo_test(flightlog_writer_test SOURCES writer_test.cpp DEPS vireo::flightlog LABELS unit)
 vireo_test(flightlog_reader_errors_test SOURCES reader_errors_test.cpp DEPS vireo::flightlog
            LABELS unit)
+vireo_test(flightlog_summary_reader_test SOURCES summary_reader_test.cpp DEPS vireo::flightlog
+           LABELS unit)
