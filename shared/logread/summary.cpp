@@ -71,6 +71,18 @@ Summary summarize(const Log& log) {
     s.channels.push_back(std::move(cs));
   }
   s.start_ns = s.messages > 0 ? start : 0;
+  // The Statistics record counts what the writer wrote; the indexes what the file holds.
+  if (const auto& stats = log.summary().statistics; stats && !log.recovery()) {
+    for (const auto& c : s.channels) {
+      const auto it = stats->channel_message_counts.find(c.id);
+      const std::uint64_t said = it == stats->channel_message_counts.end() ? 0 : it->second;
+      if (said != c.count && !log.summary().chunk_indexes.empty()) {
+        s.problems.push_back(log.name() + ": the Statistics record counts " + std::to_string(said) +
+                             " messages on " + c.topic + ", the message indexes " +
+                             std::to_string(c.count));
+      }
+    }
+  }
   return s;
 }
 

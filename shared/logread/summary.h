@@ -26,7 +26,8 @@ struct Summary {
   std::uint64_t start_ns = 0, end_ns = 0;  ///< first and last message's log time
   std::uint64_t messages = 0;
   std::vector<ChannelSummary> channels;  ///< by channel id
-  std::vector<std::string> problems;     ///< indexes that could not be read
+  /// Indexes that could not be read; counts that differ from the Statistics record.
+  std::vector<std::string> problems;
 };
 
 Summary summarize(const Log& log);

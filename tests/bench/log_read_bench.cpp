@@ -300,6 +300,16 @@ void Info(benchmark::State& st, const HourLog& (*which)()) {
   st.counters["file_MB"] = static_cast<double>(fs::file_size(h.file)) / 1e6;
   st.counters["jpeg_KB"] = static_cast<double>(h.jpeg_bytes) / 1e3;
   st.counters["text_chars"] = static_cast<double>(chars);
+  // What reading the events costs: the chunks that hold them, of all chunks.
+  auto mapped = map_file(h.file);
+  const Log log = open_log(*mapped, h);
+  const auto* events = log.channel(recorder::kEventsTopic);
+  double event_chunks = 0;
+  for (const auto& index : log.summary().chunk_indexes) {
+    event_chunks += events && index.message_index_offsets.contains(events->id);
+  }
+  st.counters["event_chunks"] = event_chunks;
+  st.counters["chunks"] = static_cast<double>(log.summary().chunk_indexes.size());
 }
 BENCHMARK_CAPTURE(Info, recorder_log, hour_log)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(Info, thumbnails_in_own_chunks, thumbnail_chunks_log)
