@@ -1,5 +1,6 @@
 #include "runtime/flight_log.h"
 
+#include <cstdio>
 #include <system_error>
 
 #include "io/dataset.h"
@@ -109,8 +110,10 @@ void FlightLog::source_opened(const sensor::FrameSource& source) {
   std::string cameras;
   for (const sensor::CameraInfo& c : source.cameras()) {
     meta["sensor." + c.name + ".yaml"] = io::sensor_yaml(c);
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", c.rate_hz);
     cameras += (cameras.empty() ? "" : ", ") + c.name + " " + std::to_string(c.width) + "x" +
-               std::to_string(c.height) + " at " + std::to_string(c.rate_hz) + " Hz";
+               std::to_string(c.height) + " at " + rate + " Hz";
   }
   recorder_->add_metadata("vireo.source", std::move(meta));
   LogEvent e;

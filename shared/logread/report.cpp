@@ -38,8 +38,7 @@ std::string channels_text(const Summary& s) {
   return out;
 }
 
-std::string events_text(const Events& events, std::uint64_t start_ns, std::int64_t offset,
-                        std::size_t first) {
+std::string events_text(const Events& events, std::uint64_t start_ns, std::size_t first) {
   std::string out = format("events: %zu", events.events.size());
   std::map<std::string, int> kinds;
   for (const auto& e : events.events) ++kinds[e.kind];
@@ -50,7 +49,7 @@ std::string events_text(const Events& events, std::uint64_t start_ns, std::int64
   }
   out += kinds.empty() ? "\n" : ")\n";
   for (std::size_t i = 0; i < events.events.size() && i < first; ++i) {
-    out += "  " + event_line(events.events[i], start_ns, offset) + "\n";
+    out += "  " + event_line(events.events[i], start_ns) + "\n";
   }
   if (events.events.size() > first) {
     out += format("  ... %zu more (vireo-log events)\n", events.events.size() - first);
@@ -113,19 +112,6 @@ std::string utc(std::uint64_t ns) {
   return format("%s.%09" PRIu64 "Z", buf, ns % 1'000'000'000);
 }
 
-std::int64_t utc_offset_ns(const Log& log) {
-  for (const auto& m : log.metadata()) {
-    if (m.name != "vireo") continue;
-    const auto it = m.metadata.find("log_time_offset_ns");
-    if (it == m.metadata.end()) continue;
-    std::int64_t v = 0;
-    const auto& s = it->second;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec == std::errc() && end == s.data() + s.size()) return v;
-  }
-  return 0;
-}
-
 std::string recovery_line(const Log& log) {
   const auto& r = log.recovery();
   if (!r) return "";
@@ -137,19 +123,17 @@ std::string recovery_line(const Log& log) {
 
 std::string info_text(const Log& log, const Summary& s, const Events& events,
                       std::size_t first_events) {
-  const std::int64_t offset = utc_offset_ns(log);
   std::string out = format("file: %s (%zu bytes)\n", log.name().c_str(), log.bytes().size());
   if (log.recovery()) out += recovery_line(log) + "\n";
   if (s.messages > 0) {
-    out += "start: " + utc(s.start_ns + offset) + " (log time " + std::to_string(s.start_ns) +
-           " ns)\n";
-    out += "end: " + utc(s.end_ns + offset) + " (log time " + std::to_string(s.end_ns) + " ns)\n";
+    out += "start: " + utc(s.start_ns) + " (log time " + std::to_string(s.start_ns) + " ns)\n";
+    out += "end: " + utc(s.end_ns) + " (log time " + std::to_string(s.end_ns) + " ns)\n";
     out += "duration: " + seconds(s.end_ns, s.start_ns) + " s\n";
   } else {
     out += "no messages\n";
   }
   out += channels_text(s);
-  out += events_text(events, s.start_ns, offset, first_events);
+  out += events_text(events, s.start_ns, first_events);
   out += attachments_text(log);
   out += metadata_text(log);
   for (const auto& p : s.problems) out += "problem: " + p + "\n";
@@ -157,9 +141,9 @@ std::string info_text(const Log& log, const Summary& s, const Events& events,
   return out;
 }
 
-std::string event_line(const Event& e, std::uint64_t start_ns, std::int64_t utc_offset_ns) {
+std::string event_line(const Event& e, std::uint64_t start_ns) {
   std::string out = format("%10.3f s  ", static_cast<double>(e.log_time_ns - start_ns) * 1e-9);
-  out += utc(e.log_time_ns + utc_offset_ns) + "  " + e.kind;
+  out += utc(e.log_time_ns) + "  " + e.kind;
   if (!e.text.empty()) out += "  \"" + e.text + "\"";
   for (const auto& [key, value] : e.fields) out += "  " + key + "=" + value;
   return out;

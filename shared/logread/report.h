@@ -15,10 +15,6 @@ namespace vireo::logread {
 /// "2026-12-21T23:56:13.123456789Z": `ns` since the Unix epoch, UTC.
 std::string utc(std::uint64_t ns);
 
-/// Added to log times to make them UTC: the "vireo" metadata's log_time_offset_ns (0 when the
-/// log has none, i.e. log times are already Unix time).
-std::int64_t utc_offset_ns(const Log& log);
-
 /// "crashed or cut short: recovered N messages, B of S bytes; reader: <error>"; "" when whole.
 std::string recovery_line(const Log& log);
 
@@ -28,6 +24,6 @@ std::string info_text(const Log& log, const Summary& summary, const Events& even
                       std::size_t first_events = 5);
 
 /// One event: seconds from `start_ns`, UTC, kind, text and the fields that are set.
-std::string event_line(const Event& e, std::uint64_t start_ns, std::int64_t utc_offset_ns);
+std::string event_line(const Event& e, std::uint64_t start_ns);
 
 }  // namespace vireo::logread

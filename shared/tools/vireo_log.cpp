@@ -103,9 +103,8 @@ int events(const std::string& path) {
   if (!log) return 1;
   const logread::Summary summary = logread::summarize(*log);
   const logread::Events ev = logread::read_events(*log);
-  const std::int64_t offset = logread::utc_offset_ns(*log);
   for (const auto& e : ev.events) {
-    std::printf("%s\n", logread::event_line(e, summary.start_ns, offset).c_str());
+    std::printf("%s\n", logread::event_line(e, summary.start_ns).c_str());
   }
   print_problems(ev.problems);
   if (log->recovery()) fail(logread::recovery_line(*log));

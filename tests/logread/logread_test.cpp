@@ -212,12 +212,12 @@ TEST(LogEvents, ListsEveryEventWithItsFields) {
     EXPECT_EQ(ev.events[i].kind, f.written.events[i].second.kind);
     EXPECT_EQ(ev.events[i].text, f.written.events[i].second.text);
   }
-  const std::string line = event_line(ev.events[1], summarize(log).start_ns, 0);
+  const std::string line = event_line(ev.events[1], summarize(log).start_ns);
   EXPECT_EQ(line,
             "     1.500 s  2025-12-22T00:00:01.500000000Z  template_selected  camera=cam_track  "
             "frame_stamp_ns=1766361601400000000  x_px=100.5  y_px=80.0  width_px=40.0  "
             "height_px=30.0");
-  EXPECT_EQ(event_line(ev.events[2], summarize(log).start_ns, 0),
+  EXPECT_EQ(event_line(ev.events[2], summarize(log).start_ns),
             "     2.000 s  2025-12-22T00:00:02.000000000Z  controller_installed  slot=pan  "
             "version=3  sha256=ab12  attachment=controllers/pan.v3.json");
 }
