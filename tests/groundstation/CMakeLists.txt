@@ -9,8 +9,8 @@ vireo_test(groundstation_tests
           link_state_test.cpp options_test.cpp link_panel_test.cpp commands_test.cpp
           main_window_test.cpp frame_mapping_test.cpp charts_test.cpp thumbnail_frame_test.cpp
           live_view_test.cpp real_agent_live_test.cpp error_stats_test.cpp chart_clock_test.cpp
-          attitude_panel_test.cpp stereo_panel_test.cpp tracking_panel_test.cpp
-  DEPS vireo::gsapp Qt6::Test
+          attitude_panel_test.cpp stereo_panel_test.cpp tracking_panel_test.cpp recording_test.cpp
+  DEPS vireo::gsapp vireo::flightlog vireo::logjson vireo_test_support Qt6::Test
   LABELS groundstation gui)
 target_compile_definitions(groundstation_tests PRIVATE
   VIREO_AGENT_PATH="$<TARGET_FILE:vireo-agent>")
