@@ -33,38 +33,41 @@ void Writer::put(const Record& record) {
 
 uint16_t Writer::add_schema(const std::string& name, const std::string& encoding,
                             const Bytes& data) {
-  Schema schema{static_cast<uint16_t>(schemas_.size() + 1), name, encoding, data};
-  add_to_chunk(schema);
-  schemas_.push_back(std::move(schema));
+  schemas_.push_back(Schema{static_cast<uint16_t>(schemas_.size() + 1), name, encoding, data});
   return schemas_.back().id;
 }
 
 uint16_t Writer::add_channel(const std::string& topic, const std::string& message_encoding,
-                             uint16_t schema_id, const StringMap& metadata) {
+                             uint16_t schema_id, const StringMap& metadata, uint8_t chunk_group) {
   Channel channel{static_cast<uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding,
                   metadata};
-  add_to_chunk(channel);
+  OpenChunk& chunk = chunks_[chunk_group];
+  auto& written = schemas_in_group_[chunk_group];
+  if (schema_id != 0 && schema_id <= schemas_.size() &&
+      std::find(written.begin(), written.end(), schema_id) == written.end()) {
+    append_record(schemas_[schema_id - 1], chunk.records);  // identical copies are allowed
+    written.push_back(schema_id);
+  }
+  append_record(channel, chunk.records);
+  group_of_channel_[channel.id] = chunk_group;
   channels_.push_back(std::move(channel));
   statistics_.channel_message_counts[channels_.back().id] = 0;
   return channels_.back().id;
 }
 
-void Writer::add_to_chunk(const Record& record) {
-  append_record(record, chunk_.records);
-}
-
 void Writer::write_message(const Message& message) {
-  if (chunk_.has_messages && message.log_time_ns >= chunk_.start_ns &&
-      message.log_time_ns - chunk_.start_ns >= options_.chunk_duration_ns) {
-    close_chunk();
+  OpenChunk& chunk = chunks_[group_of_channel_[message.channel_id]];
+  if (chunk.has_messages && message.log_time_ns >= chunk.start_ns &&
+      message.log_time_ns - chunk.start_ns >= options_.chunk_duration_ns) {
+    close_chunk(chunk);
   }
-  const uint64_t offset_in_chunk = chunk_.records.size();
-  add_to_chunk(message);
-  chunk_.index[message.channel_id].emplace_back(message.log_time_ns, offset_in_chunk);
-  chunk_.start_ns =
-      chunk_.has_messages ? std::min(chunk_.start_ns, message.log_time_ns) : message.log_time_ns;
-  chunk_.end_ns = std::max(chunk_.end_ns, message.log_time_ns);
-  chunk_.has_messages = true;
+  const uint64_t offset_in_chunk = chunk.records.size();
+  append_record(message, chunk.records);
+  chunk.index[message.channel_id].emplace_back(message.log_time_ns, offset_in_chunk);
+  chunk.start_ns =
+      chunk.has_messages ? std::min(chunk.start_ns, message.log_time_ns) : message.log_time_ns;
+  chunk.end_ns = std::max(chunk.end_ns, message.log_time_ns);
+  chunk.has_messages = true;
 
   Statistics& s = statistics_;
   s.message_start_time_ns = s.message_count == 0
@@ -73,26 +76,32 @@ void Writer::write_message(const Message& message) {
   s.message_end_time_ns = std::max(s.message_end_time_ns, message.log_time_ns);
   ++s.message_count;
   ++s.channel_message_counts[message.channel_id];
-  if (chunk_.records.size() >= options_.chunk_size_bytes) close_chunk();
+  if (chunk.records.size() >= options_.chunk_size_bytes) close_chunk(chunk);
 }
 
 void Writer::close_chunk_if_older_than(uint64_t now_ns) {
-  if (chunk_.has_messages && now_ns >= chunk_.start_ns &&
-      now_ns - chunk_.start_ns >= options_.chunk_duration_ns) {
-    close_chunk();
+  for (auto& [group, chunk] : chunks_) {
+    if (chunk.has_messages && now_ns >= chunk.start_ns &&
+        now_ns - chunk.start_ns >= options_.chunk_duration_ns) {
+      close_chunk(chunk);
+    }
   }
 }
 
 void Writer::close_chunk() {
-  if (chunk_.records.empty()) return;
+  for (auto& [group, chunk] : chunks_) close_chunk(chunk);
+}
+
+void Writer::close_chunk(OpenChunk& open) {
+  if (open.records.empty()) return;
   Chunk chunk;
-  chunk.message_start_time_ns = chunk_.has_messages ? chunk_.start_ns : 0;
-  chunk.message_end_time_ns = chunk_.has_messages ? chunk_.end_ns : 0;
-  chunk.uncompressed_size = chunk_.records.size();
-  chunk.uncompressed_crc = crc32_of(chunk_.records);
+  chunk.message_start_time_ns = open.has_messages ? open.start_ns : 0;
+  chunk.message_end_time_ns = open.has_messages ? open.end_ns : 0;
+  chunk.uncompressed_size = open.records.size();
+  chunk.uncompressed_crc = crc32_of(open.records);
   chunk.compression = options_.compress ? "zstd" : "";
   chunk.records =
-      options_.compress ? zstd_compress(chunk_.records, options_.zstd_level) : chunk_.records;
+      options_.compress ? zstd_compress(open.records, options_.zstd_level) : open.records;
 
   ChunkIndex index;
   index.message_start_time_ns = chunk.message_start_time_ns;
@@ -103,15 +112,15 @@ void Writer::close_chunk() {
   index.uncompressed_size = chunk.uncompressed_size;
   put(chunk);
   index.chunk_length = offset_ - index.chunk_start_offset;
-  write_message_indexes(index);
+  write_message_indexes(open, index);
   chunk_indexes_.push_back(std::move(index));
   ++statistics_.chunk_count;
-  chunk_ = OpenChunk{};
+  open = OpenChunk{};
 }
 
-void Writer::write_message_indexes(ChunkIndex& index) {
+void Writer::write_message_indexes(OpenChunk& chunk, ChunkIndex& index) {
   const uint64_t start = offset_;
-  for (auto& [channel_id, entries] : chunk_.index) {
+  for (auto& [channel_id, entries] : chunk.index) {
     index.message_index_offsets[channel_id] = offset_;
     put(MessageIndex{channel_id, std::move(entries)});
   }

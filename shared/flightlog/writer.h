@@ -37,17 +37,21 @@ class Writer {
 
   /// The new schema's id (1, 2, ...).
   uint16_t add_schema(const std::string& name, const std::string& encoding, const Bytes& data);
-  /// The new channel's id (1, 2, ...); schema_id 0 for none.
+  /// The new channel's id (1, 2, ...); schema_id 0 for none. Its messages go into the chunks of
+  /// `chunk_group`: each group has its open chunk, closed by the rules above on its own, so a
+  /// bulky channel (images) in a group of its own leaves the telemetry's chunks small and a
+  /// reader of one channel decompresses only its group's chunks. Chunks of different groups
+  /// overlap in time (MCAP allows it; the chunk indexes say which channels each holds).
   uint16_t add_channel(const std::string& topic, const std::string& message_encoding,
-                       uint16_t schema_id, const StringMap& metadata = {});
+                       uint16_t schema_id, const StringMap& metadata = {}, uint8_t chunk_group = 0);
   void write_message(const Message& message);
   void write_attachment(const Attachment& attachment);
   void write_metadata(const Metadata& metadata);
 
-  /// Closes the open chunk (if any) when its first message was logged at least
-  /// chunk_duration_ns before `now_ns`: the caller's bound on how long data stays unwritten.
+  /// Closes each open chunk whose first message was logged at least chunk_duration_ns before
+  /// `now_ns`: the caller's bound on how long data stays unwritten.
   void close_chunk_if_older_than(uint64_t now_ns);
-  /// Closes the open chunk now (if it holds anything).
+  /// Closes every open chunk now (those that hold anything), in group order.
   void close_chunk();
   /// DataEnd, the summary, the footer and the trailing magic. Nothing may be written after.
   void finish();
@@ -64,8 +68,8 @@ class Writer {
 
   void put(const Record& record);
   void emit_bytes(std::span<const uint8_t> bytes);
-  void add_to_chunk(const Record& record);
-  void write_message_indexes(ChunkIndex& index);
+  void close_chunk(OpenChunk& chunk);
+  void write_message_indexes(OpenChunk& chunk, ChunkIndex& index);
   /// The summary and summary offset sections; offsets_start: where the latter begins.
   Bytes summary_section(uint64_t summary_start, uint64_t& offsets_start);
 
@@ -74,7 +78,11 @@ class Writer {
   uint64_t offset_ = 0;
   uint32_t data_crc_ = 0;
   bool finished_ = false;
-  OpenChunk chunk_;
+  std::map<uint8_t, OpenChunk> chunks_;  ///< by chunk group
+  std::map<uint16_t, uint8_t> group_of_channel_;
+  /// Schemas already in each group's chunks (a channel's schema precedes it in its group, so a
+  /// streamed reader knows it whichever group's chunk comes first).
+  std::map<uint8_t, std::vector<uint16_t>> schemas_in_group_;
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
   Statistics statistics_;

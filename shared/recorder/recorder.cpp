@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <system_error>
@@ -219,7 +220,12 @@ bool Recorder::write(Item& item) {
           std::visit([](const auto& p) { return logjson::dump(schema(p)); }, item.payload);
       s = schemas_.emplace(name, writer_.add_schema(name, "jsonschema", bytes_of(doc))).first;
     }
-    it = channels_.emplace(item.topic, writer_.add_channel(item.topic, "json", s->second)).first;
+    // Each channel in chunks of its own: a reader of one channel (an export, a review's chart)
+    // decompresses only that channel, never the thumbnails beside it.
+    const auto group = static_cast<std::uint8_t>(std::min<std::size_t>(channels_.size(), 255));
+    it =
+        channels_.emplace(item.topic, writer_.add_channel(item.topic, "json", s->second, {}, group))
+            .first;
   }
   const std::string json =
       std::visit([&](const auto& p) { return text(p, item.log_time_ns); }, item.payload);
@@ -230,12 +236,9 @@ bool Recorder::write(Item& item) {
   m.data.assign(json.begin(), json.end());
   const std::uint64_t before = bytes_;
   writer_.write_message(m);
-  // The writer closed a chunk itself (its size or log-time span): put it on the disk now; this
-  // message opened the next one.
-  if (bytes_ != before) {
-    chunk_opened_.reset();
-    if (!sync()) return false;
-  }
+  // The writer closed a chunk itself (its size or log-time span): put it on the disk now. The
+  // other group's chunk may still be open, so the age bound keeps running from when it began.
+  if (bytes_ != before && !sync()) return false;
   if (!chunk_opened_) chunk_opened_ = std::chrono::steady_clock::now();
   return !failed_;
 }

@@ -40,3 +40,9 @@ add_executable(vireo-bench-log-read log_read_bench.cpp)
 target_link_libraries(vireo-bench-log-read PRIVATE vireo_options vireo::logread vireo::recorder
                                                    opencv_core opencv_imgproc opencv_imgcodecs
                                                    benchmark::benchmark)
+
+# The agent's black box under the issue-17 load (bars: <= 3 % of a core, a loop never waits).
+add_executable(vireo-bench-flight-log flight_log_bench.cpp)
+target_link_libraries(vireo-bench-flight-log PRIVATE vireo_options vireo::runtime opencv_core
+                                                     opencv_imgproc opencv_imgcodecs
+                                                     benchmark::benchmark)

@@ -59,6 +59,62 @@ void expect_same(const std::vector<Message>& got, const std::vector<Message>& wa
   }
 }
 
+// Two chunk groups sharing a schema: each chunk holds one group's channels only, a streamed
+// reader meets every channel's schema and channel before its messages (the schema is copied into
+// the second group), and the indexed reader gives every message back in log-time order.
+TEST(FlightlogWriter, ChunkGroupsKeepTheirChannelsApartAndReadBackWhole) {
+  Bytes file;
+  Writer writer(vector_sink(file),
+                WriterOptions{"test", "vireo flightlog", 300, 500 * kMs, true, 3});
+  const uint16_t schema = writer.add_schema("vireo.Pose", "jsonschema", Bytes{'{', '}'});
+  const uint16_t pose = writer.add_channel("/pose", "json", schema, {}, 0);
+  const uint16_t image = writer.add_channel("/image", "json", schema, {}, 1);
+  std::vector<Message> written;
+  for (uint32_t i = 0; i < 60; ++i) {
+    const uint16_t channel = i % 3 == 0 ? image : pose;
+    Message m{channel, i, 1'000 * kMs + i * 50 * kMs, 0,
+              Bytes(channel == image ? 100 : 10, static_cast<uint8_t>(i))};
+    writer.write_message(m);
+    written.push_back(m);
+  }
+  writer.finish();
+
+  const auto streamed = read_streamed(file);
+  ASSERT_FALSE(streamed.error) << streamed.error->message;
+  std::vector<uint16_t> schemas_seen, channels_seen;
+  int schema_records = 0;
+  for (const Record& r : streamed.records) {
+    if (const auto* s = std::get_if<Schema>(&r)) {
+      ++schema_records;
+      schemas_seen.push_back(s->id);
+    }
+    if (const auto* c = std::get_if<Channel>(&r)) {
+      ASSERT_NE(std::find(schemas_seen.begin(), schemas_seen.end(), c->schema_id),
+                schemas_seen.end());
+      channels_seen.push_back(c->id);
+    }
+    if (const auto* m = std::get_if<Message>(&r)) {
+      ASSERT_NE(std::find(channels_seen.begin(), channels_seen.end(), m->channel_id),
+                channels_seen.end())
+          << "message " << m->sequence << " before its channel";
+    }
+  }
+  EXPECT_EQ(schema_records, 3);  // one in each group's first chunk, one in the summary
+  EXPECT_EQ(messages_of(streamed.records).size(), written.size());
+
+  const auto indexed = read_indexed(file);
+  ASSERT_TRUE(indexed.ok()) << indexed.error().message;
+  std::vector<Message> by_time = written;
+  std::stable_sort(by_time.begin(), by_time.end(), [](const Message& a, const Message& b) {
+    return a.log_time_ns < b.log_time_ns;
+  });
+  expect_same(indexed->messages, by_time);
+  ASSERT_GT(indexed->chunk_indexes.size(), 4u);
+  for (const ChunkIndex& c : indexed->chunk_indexes) {
+    EXPECT_EQ(c.message_index_offsets.size(), 1u) << "a chunk holds one group's channel";
+  }
+}
+
 TEST(FlightlogWriter, StreamedReadGivesBackEveryMessageByteExact) {
   const std::vector<Message> messages = sample_messages(30);
   const Bytes file = write_file(messages);
