@@ -54,6 +54,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(status_label_);
   recording_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(recording_label_);
+  agent_log_label_ = new QLabel(this);
+  agent_log_label_->setVisible(false);
+  statusBar()->addPermanentWidget(agent_log_label_);
   connect(recording_, &gsrecording::GroundRecording::stateChanged, this,
           &MainWindow::updateRecordingStatus);
   connect(worker_, &gslink::LinkWorker::recordingStatusReceived, this,
@@ -318,15 +321,25 @@ void MainWindow::updateRecordingStatus() {
                .arg(recording_->file())
                .arg(s.written)
                .arg(s.dropped_full + s.dropped_failed + s.dropped_bad_time)
-         : tr("Recording > Record starts a new file in %1").arg(recordingFolder()) +
-               (agent_recording_ && !agent_recording_->error.empty()
-                    ? QStringLiteral("\n") +
-                          tr("agent: %1").arg(QString::fromStdString(agent_recording_->error))
-                    : QString()));
+         : tr("Recording > Record starts a new file in %1").arg(recordingFolder()));
   if (record_action_) {
     const QSignalBlocker block(record_action_);
     record_action_->setChecked(on);
   }
+  // The agent's black box beside ours: both are part of a pre-flight check.
+  agent_log_label_->setVisible(agent_recording_.has_value());
+  if (!agent_recording_) return;
+  const protocol::RecordingStatus& a = *agent_recording_;
+  agent_log_label_->setText(
+      a.state == 1   ? tr("agent logging %1 MB").arg(static_cast<double>(a.bytes) / 1e6, 0, 'f', 1)
+      : a.state == 2 ? tr("agent log STOPPED")
+                     : tr("agent not logging"));
+  agent_log_label_->setStyleSheet(a.state == 2 ? QStringLiteral("color: #d35400; font-weight: bold")
+                                               : QStringLiteral("color: gray"));
+  agent_log_label_->setToolTip(
+      QString::fromStdString(a.file) +
+      tr("\n%1 messages, %2 dropped").arg(a.messages).arg(a.dropped) +
+      (a.error.empty() ? QString() : QStringLiteral("\n") + QString::fromStdString(a.error)));
 }
 
 QString MainWindow::connectToAgent(const QString& agent, const QString& key_file) {

@@ -97,6 +97,7 @@ class MainWindow : public QMainWindow {
   gslink::LinkWorker* linkWorker() const { return worker_; }
   gsrecording::GroundRecording* recording() const { return recording_; }
   QLabel* recordingLabel() const { return recording_label_; }
+  QLabel* agentLogLabel() const { return agent_log_label_; }
   /// The last command report received (for tests and the status bar).
   const gslink::CommandReport& lastCommandReport() const { return last_report_; }
 
@@ -137,6 +138,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_label_ = nullptr;
   gsrecording::GroundRecording* recording_ = nullptr;
   QLabel* recording_label_ = nullptr;
+  QLabel* agent_log_label_ = nullptr;  ///< the agent's RecordingStatus
   QAction* record_action_ = nullptr;
   std::optional<protocol::RecordingStatus> agent_recording_;  ///< the latest from the agent
   bool record_at_start_ = true;

@@ -57,11 +57,11 @@ GroundRecording::GroundRecording(gslink::LinkWorker& worker, QObject* parent)
 }
 
 GroundRecording::~GroundRecording() {
-  stop();
+  stop("the ground station closed");
 }
 
 QString GroundRecording::start(const QString& folder) {
-  stop();
+  stop("a new recording starts");
   const std::filesystem::path dir = folder.toStdString();
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -87,11 +87,11 @@ QString GroundRecording::start(const QString& folder) {
   return {};
 }
 
-void GroundRecording::stop() {
+void GroundRecording::stop(const std::string& why) {
   if (!recorder_) return;
   LogEvent e;
   e.kind = "stop";
-  e.text = "the operator stopped the recording";
+  e.text = why;
   event(std::move(e));
   recorder_->close();
   recorder_.reset();

@@ -31,8 +31,9 @@ class GroundRecording : public QObject {
 
   /// Starts a new dated file in `folder` (made if missing): "" or why not (the file named).
   QString start(const QString& folder);
-  /// Ends the file (summary written); nothing is recorded until start().
-  void stop();
+  /// Ends the file (summary written) with `why` in its stop event; nothing is recorded until
+  /// start().
+  void stop(const std::string& why = "the operator stopped the recording");
   bool isRecording() const { return recorder_ != nullptr; }
   /// The file being (or last) recorded; "" before any.
   QString file() const { return file_; }

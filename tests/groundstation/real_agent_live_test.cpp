@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <QLabel>
 
 #include <cmath>
 
@@ -44,6 +45,12 @@ TEST(RealAgentLive, SimThumbnailsAndVehicleStateReachTheViewAndTheCharts) {
   ASSERT_TRUE(wait_until([&] { return cameras->count() > 0; }, 3000));
   EXPECT_EQ(cameras->findText("cam_omni"), 0) << "the agent's cameras, omni first";
   EXPECT_GE(cameras->findText("cam_left"), 1);
+
+  // The agent's black box shows beside our recording (its RecordingStatus, with every health).
+  ASSERT_TRUE(wait_until(
+      [&] { return window.agentLogLabel()->text().startsWith(QStringLiteral("agent logging ")); },
+      3000))
+      << window.agentLogLabel()->text().toStdString();
 
   auto& charts = *window.chartsView();
   ASSERT_TRUE(wait_until([&] { return charts.statesReceived() >= 30; }, 10000))

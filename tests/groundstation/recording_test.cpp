@@ -107,6 +107,8 @@ TEST(GroundRecording, RecordsWhatArrivesAndTheOperatorsCommandsIntoADatedFile) {
   wait_until([] { return false; }, 1100);  // the indicator's one-second refresh
   EXPECT_TRUE(window.recordingLabel()->text().startsWith(QStringLiteral("\u25CF REC ")))
       << window.recordingLabel()->text().toStdString();
+  // The in-process agent sends no RecordingStatus: the agent's indicator stays hidden.
+  EXPECT_FALSE(window.agentLogLabel()->isVisible());
   window.stopRecording();
   EXPECT_FALSE(window.recording()->isRecording());
   EXPECT_TRUE(window.recordingLabel()->text().startsWith(QStringLiteral("not recording")));
