@@ -19,6 +19,7 @@
 #include "logread/log.h"
 #include "logread/report.h"
 #include "logread/summary.h"
+#include "support/mcap_core.h"
 
 namespace vireo::logread {
 namespace {
@@ -242,6 +243,8 @@ TEST(LogCheck, PassesAGoodFile) {
   EXPECT_TRUE(r.problems.empty()) << r.problems.front();
   EXPECT_EQ(r.messages, 834u);
   EXPECT_EQ(r.channels, 5u);
+  // The independent reader agrees.
+  EXPECT_TRUE(test_support::McapCoreAccepts(f.file));
 }
 
 TEST(LogCheck, AFlippedByteIsNamedByEveryCheckThatSeesIt) {
