@@ -10,14 +10,12 @@
 
 #include "flightlog/bytes.h"
 #include "flightlog/chunk.h"
+#include "flightlog/footer.h"
 #include "flightlog/stream_reader.h"
 #include "flightlog/walk.h"
 
 namespace vireo::flightlog {
 namespace {
-
-// Footer: opcode, u64 length 20, summary_start, summary_offset_start, summary_crc.
-constexpr size_t kFooterRecordBytes = 1 + 8 + 20;
 
 class IndexedReader {
  public:
@@ -46,22 +44,9 @@ class IndexedReader {
 
  private:
   std::optional<Error> read_footer() {
-    const size_t n = file_.size();
-    if (n < 2 * sizeof(kMagic) + kFooterRecordBytes ||
-        std::memcmp(file_.data(), kMagic, sizeof(kMagic)) != 0 ||
-        std::memcmp(file_.data() + n - sizeof(kMagic), kMagic, sizeof(kMagic)) != 0) {
-      return at_offset(0, "not a complete MCAP file (no leading or trailing magic)");
-    }
-    footer_offset_ = n - sizeof(kMagic) - kFooterRecordBytes;
-    size_t pos = footer_offset_;
-    auto framed = next_framed(file_, pos, 0, "file");
-    if (!framed) return framed.error();
-    if (framed->opcode != static_cast<uint8_t>(Opcode::kFooter) || pos != n - sizeof(kMagic)) {
-      return at_offset(footer_offset_, "no Footer record before the trailing magic");
-    }
-    auto parsed = parse_framed(*framed);
-    if (!parsed) return parsed.error();
-    footer_ = std::get<Footer>(**parsed);
+    auto footer = footer_of(file_, footer_offset_);
+    if (!footer) return footer.error();
+    footer_ = *footer;
     return std::nullopt;
   }
 
@@ -75,7 +60,7 @@ class IndexedReader {
                                            std::to_string(footer_.summary_offset_start) +
                                            " do not lie before the footer");
     }
-    if (auto error = check_summary_crc()) return error;
+    if (auto error = check_summary_crc(file_, footer_, footer_offset_)) return error;
     const auto summary = file_.subspan(start, end - start);
     size_t pos = 0;
     while (pos < summary.size()) {
@@ -86,17 +71,6 @@ class IndexedReader {
       if (parsed->has_value()) take_summary_record(std::move(**parsed), framed->offset);
     }
     return std::nullopt;
-  }
-
-  std::optional<Error> check_summary_crc() const {
-    if (footer_.summary_crc == 0) return std::nullopt;
-    const uint64_t start = footer_.summary_start;
-    const uint64_t end = footer_offset_ + 1 + 8 + 8 + 8;  // through summary_offset_start
-    const uint32_t crc = crc32_of(file_.subspan(start, end - start));
-    if (crc == footer_.summary_crc) return std::nullopt;
-    return at_offset(footer_offset_,
-                     "Footer record: summary_crc " + std::to_string(footer_.summary_crc) +
-                         " does not match the summary (" + std::to_string(crc) + ")");
   }
 
   void take_summary_record(Record&& record, uint64_t offset) {
