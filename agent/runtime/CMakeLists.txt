@@ -1,6 +1,7 @@
 vireo_library(runtime
   SOURCES agent.cpp agent_link.cpp attitude_loop.cpp controller_files.cpp csv_file.cpp
-          flight_log.cpp guarded.cpp loop_meter.cpp loop_worker.cpp options.cpp process_stats.cpp
+          flight_log.cpp guarded.cpp loop_meter.cpp loop_worker.cpp options.cpp probation_watch.cpp
+          process_stats.cpp
           servo_geometry.cpp source_pump.cpp stereo_loop.cpp telemetry.cpp telemetry_publisher.cpp
           tracking_loop.cpp vision_loops.cpp
   DEPS vireo::link vireo::io vireo::control vireo::tracking vireo::attitude vireo::stereo

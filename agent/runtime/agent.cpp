@@ -100,6 +100,10 @@ int Agent::run() {
     return 2;
   }
   controllers_ = std::move(*controllers);
+  probation_ = std::make_unique<ProbationWatch>(
+      *controllers_,
+      [this](const ProbationStatus& s, bool rolled_back) { on_probation(s, rolled_back); },
+      [this](const std::string& line) { log(line); });
   if (const int code = open_link(); code != 0) return code;
   if (const int code = open_flight_log(); code != 0) return code;
   for (const control::SlotStatus& s : controllers_->status()) {
@@ -176,7 +180,7 @@ int Agent::open_link() {
     return 0;
   }
   auto opened =
-      AgentLink::open(io_, options_, *key_, {publisher_, telemetry_, loops_, *controllers_},
+      AgentLink::open(io_, options_, *key_, {publisher_, telemetry_, loops_, *controllers_, *probation_},
                       [this](const std::string& line) { log(line); });
   if (!opened) return opened.error();
   link_ = std::move(*opened);
@@ -290,13 +294,50 @@ void Agent::publish(Message m) {
 }
 
 void Agent::deliver(const Message& m) {
+  if (const auto* t = std::get_if<TrackingState>(&m)) probation_->on_tracking(*t, steady_now_ns());
   if (flight_log_) flight_log_->message(m);
   if (link_) link_->broadcast(m);
 }
 
 void Agent::deliver_health(AgentHealth h) {
   watch_log_and_peers(h);
+  const std::int64_t now = steady_now_ns();
+  if (link_) {
+    bool any_alive = false;
+    for (const auto& [who, alive] : link_->peer_liveness()) any_alive = any_alive || alive;
+    probation_->on_link(any_alive, now);
+  }
+  // Repeated while it runs and for a while after, so a lost datagram loses no verdict.
+  for (const ProbationStatus& s : probation_->tick(now)) {
+    if (link_) link_->broadcast(s);
+    if (flight_log_) flight_log_->message(s);
+  }
   if (link_) link_->send_health(std::move(h));
+}
+
+void Agent::on_probation(const ProbationStatus& s, bool rolled_back) {
+  if (link_) link_->broadcast(s);
+  if (!flight_log_) return;
+  flight_log_->message(s);
+  static constexpr const char* kResult[] = {"", "on_probation", "kept", "rolled_back", "ended"};
+  recorder::LogEvent e;
+  e.kind = "probation";
+  e.slot = s.slot;
+  e.version = s.version;
+  e.result = kResult[s.state <= 4 ? s.state : 0];
+  e.reason = s.reason;
+  e.text = "controller " + s.slot + ": version " + std::to_string(s.version) + " " +
+           (s.state == 1 ? "on probation for " + std::to_string(static_cast<int>(s.window_s)) + " s"
+                         : e.result + (s.reason.empty() ? "" : ": " + s.reason));
+  flight_log_->event(std::move(e));
+  if (!rolled_back) return;
+  for (const control::SlotStatus& st : controllers_->status()) {
+    if (st.slot != s.slot) continue;
+    flight_log_->controller(st.slot, st.version, control::hex(st.sha256),
+                            controllers_->file(st.slot, st.version),
+                            "running again: version " + std::to_string(s.version) +
+                                " failed its probation");
+  }
 }
 
 void Agent::deliver_thumbnail(const std::vector<std::uint8_t>& bytes) {

@@ -35,6 +35,7 @@
 #include "runtime/agent_link.h"
 #include "runtime/flight_log.h"
 #include "runtime/options.h"
+#include "runtime/probation_watch.h"
 #include "runtime/source_pump.h"
 #include "runtime/telemetry.h"
 #include "runtime/telemetry_publisher.h"
@@ -84,6 +85,9 @@ class Agent {
   void deliver_health(protocol::AgentHealth h);
   void deliver_thumbnail(const std::vector<std::uint8_t>& bytes);
   void on_command_done(const protocol::Command& c, const std::string& outcome);
+  /// A probation started or ended: to the ground stations, the log (with the file now running
+  /// after a rollback) and the console (the watch logs the line).
+  void on_probation(const protocol::ProbationStatus& s, bool rolled_back);
   /// With every health message: the RecordingStatus (to the ground stations and the log), the
   /// console's warning when the log stopped, the link peers' comings and goings, and the health
   /// itself into the log.
@@ -100,6 +104,7 @@ class Agent {
   std::int64_t start_ns_ = 0;
   std::unique_ptr<control::ControllerSet> controllers_;
   std::unique_ptr<FlightLog> flight_log_;   ///< null with --no-log; outlives the threads below
+  std::unique_ptr<ProbationWatch> probation_;  ///< I/O thread, after the controllers load
   std::string log_problem_;                 ///< why there is no log although one was asked for
   bool warned_log_stopped_ = false;         ///< I/O thread
   std::map<std::string, bool> peer_alive_;  ///< I/O thread

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "protocol/codec.h"
+#include "protocol/controller_file.h"
 
 namespace vireo::runtime {
 
@@ -64,7 +65,10 @@ base::Result<std::unique_ptr<AgentLink>, int> AgentLink::open(boost::asio::io_co
   AgentLink* a = self.get();
   a->link_ = std::make_unique<link::Link>(io, std::move(udp), config);
   a->link_->on_event = [a](const std::string& line) { a->log_(line); };
-  a->link_->on_command = [a](const link::Endpoint&, const Command& c) { return a->apply(c); };
+  a->link_->on_command = [a](const link::Endpoint& from, const Command& c) {
+    a->requester_ = from;
+    return a->apply(c);
+  };
   a->link_->on_transfer = [a](const link::Endpoint&, Transfer t) { a->keep_transfer(t); };
   a->link_->start();
   const auto local = a->link_->local_endpoint();
@@ -195,6 +199,12 @@ std::string AgentLink::apply_one(const Command& c) {
       if (std::string why = rollback_controller(*body); !why.empty()) return why;
       break;
     }
+    case CommandKind::get_controller: {
+      auto body = decode_struct<GetController>(c.body);
+      if (!body) return "get_controller: malformed body";
+      if (std::string why = get_controller(*body); !why.empty()) return why;
+      break;
+    }
   }
   ++commands_applied_;
   log_("applied command " + std::to_string(c.command_id) + " (" + to_string(c.kind) + ")");
@@ -205,6 +215,7 @@ std::string AgentLink::apply_controller(const SetController& c) {
   if (c.sha256.size() != 32) {
     return "set_controller: sha256 has " + std::to_string(c.sha256.size()) + " bytes, not 32";
   }
+  if (auto bad = ProbationWatch::check(c)) return *bad;
   control::Sha256 want;
   std::copy(c.sha256.begin(), c.sha256.end(), want.begin());
   auto file = std::find_if(received_files_.rbegin(), received_files_.rend(),
@@ -213,6 +224,11 @@ std::string AgentLink::apply_controller(const SetController& c) {
     return "set_controller: no controller file with sha256 " + control::hex(want, 4) +
            "... received (transfer " + std::to_string(c.transfer_id) + " lost? send it again)";
   }
+  std::uint64_t running = 0;
+  for (const control::SlotStatus& s : targets_.controllers.status()) {
+    if (s.slot == c.slot) running = s.version;
+  }
+  const std::uint64_t fallback = targets_.probation.fallback_for(c.slot, running);
   auto version = targets_.controllers.install(c.slot, file->text);
   if (!version) {
     log_("controller " + c.slot + ": rejected (sha256 " + control::hex(want, 4) +
@@ -221,6 +237,8 @@ std::string AgentLink::apply_controller(const SetController& c) {
   }
   log_("controller " + c.slot + ": version " + std::to_string(*version) + " installed (sha256 " +
        control::hex(want, 4) + ")");
+  targets_.probation.start(c.slot, *version, fallback, ProbationWatch::limits_of(c),
+                           link::steady_now_ns());
   return {};
 }
 
@@ -232,6 +250,36 @@ std::string AgentLink::rollback_controller(const RollbackController& c) {
     return "rollback_controller: " + running.error();
   }
   log_("controller " + c.slot + ": rolled back to version " + std::to_string(*running));
+  targets_.probation.operator_rollback(c.slot, link::steady_now_ns());
+  return {};
+}
+
+std::string AgentLink::get_controller(const GetController& c) {
+  std::uint64_t running = 0;
+  std::string held;
+  std::vector<std::uint64_t> history;
+  for (const control::SlotStatus& s : targets_.controllers.status()) {
+    if (s.slot != c.slot) continue;
+    running = s.version;
+    history = s.history;
+    for (std::uint64_t v : s.history) held += (held.empty() ? "" : ", ") + std::to_string(v);
+  }
+  if (running == 0) return "get_controller: unknown slot '" + c.slot + "' (pan, tilt or heading)";
+  const std::uint64_t version = c.version == 0 ? running : c.version;
+  auto text = targets_.controllers.file(c.slot, version);
+  if (!text) {
+    return "get_controller: " + c.slot + " holds no version " + std::to_string(version) +
+           " (holds " + held + ")";
+  }
+  ControllerFileInfo info;
+  info.slot = c.slot;
+  info.version = version;
+  info.running = version == running ? 1 : 0;
+  for (std::uint64_t v : history) info.held.push_back({v});
+  const control::Sha256 digest = control::sha256(*text);
+  info.sha256.assign(digest.begin(), digest.end());
+  link_->send_transfer(requester_, ContentKind::controller_file,
+                       encode_controller_file(std::move(info), *text));
   return {};
 }
 

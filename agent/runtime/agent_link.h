@@ -24,6 +24,7 @@
 #include "protocol/auth.h"
 #include "protocol/schema.h"
 #include "runtime/options.h"
+#include "runtime/probation_watch.h"
 #include "runtime/telemetry.h"
 #include "runtime/telemetry_publisher.h"
 #include "runtime/vision_loops.h"
@@ -37,7 +38,8 @@ class AgentLink {
     TelemetryPublisher& publisher;        ///< set_health_rate
     Telemetry& telemetry;                 ///< set_thumbnails
     const VisionLoops& loops;             ///< select_template, release_template, heading control
-    control::ControllerSet& controllers;  ///< set_controller, rollback_controller
+    control::ControllerSet& controllers;  ///< set_controller, rollback_controller, get_controller
+    ProbationWatch& probation;            ///< set_controller's probation
   };
   using Log = std::function<void(const std::string&)>;
 
@@ -74,11 +76,13 @@ class AgentLink {
   std::string apply_one(const protocol::Command& c);
   std::string apply_controller(const protocol::SetController& c);
   std::string rollback_controller(const protocol::RollbackController& c);
+  std::string get_controller(const protocol::GetController& c);
   void keep_transfer(const protocol::Transfer& t);
 
   Targets targets_;
   Log log_;
   std::unique_ptr<link::Link> link_;
+  link::Endpoint requester_;  ///< who sent the command being applied
   std::uint32_t commands_applied_ = 0;
   /// Controller files received as transfers, newest last; set_controller names one by its
   /// SHA-256.

@@ -250,6 +250,7 @@ void TrackingLoop::process(const sensor::Frame& frame, double vehicle_yaw_rad, d
   m.err_v_px = static_cast<float>(t.err_v_px);
   m.derr_u_px = static_cast<float>(t.derr_u_px);
   m.derr_v_px = static_cast<float>(t.derr_v_px);
+  m.bearing_u_px = static_cast<float>(t.bearing_u_px);
   m.pan_move_cnt = static_cast<float>(t.pan_move_cnt);
   m.tilt_move_cnt = static_cast<float>(t.tilt_move_cnt);
   m.heading_change_rad = static_cast<float>(t.heading_change_rad);
@@ -262,7 +263,8 @@ void TrackingLoop::process(const sensor::Frame& frame, double vehicle_yaw_rad, d
     m.pan_rules = firing(*controllers_.snapshot("pan"), t.err_u_px, t.derr_u_px);
     m.tilt_rules = firing(*controllers_.snapshot("tilt"), t.err_v_px, t.derr_v_px);
     if (t.heading_engaged) {
-      m.heading_rules = firing(*controllers_.snapshot("heading"), t.err_u_px, t.derr_u_px);
+      // The heading controller's own inputs (servoing.cpp): the bearing, not the image error.
+      m.heading_rules = firing(*controllers_.snapshot("heading"), t.bearing_u_px, t.derr_u_px);
     }
   }
   publish_(m);

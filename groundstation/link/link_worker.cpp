@@ -5,6 +5,7 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 
+#include <QCryptographicHash>
 #include <QMetaObject>
 
 #include <chrono>
@@ -16,6 +17,7 @@
 
 #include "link/command_text.h"
 #include "link/metatypes.h"
+#include "protocol/codec.h"
 
 namespace vireo::gslink {
 
@@ -111,6 +113,13 @@ void LinkWorker::sendCommand(protocol::CommandKind kind, std::vector<std::uint8_
                              const QString& description) {
   const std::uint64_t generation = generation_;
   boost::asio::post(io_->context, [this, kind, body = std::move(body), description, generation] {
+    submit_command(kind, body, description, generation);
+  });
+}
+
+void LinkWorker::submit_command(protocol::CommandKind kind, const std::vector<std::uint8_t>& body,
+                                const QString& description, std::uint64_t generation) {
+  {
     CommandReport report;
     report.kind = kind;
     report.description = description;
@@ -131,6 +140,26 @@ void LinkWorker::sendCommand(protocol::CommandKind kind, std::vector<std::uint8_
       s->descriptions[*id] = description;
     }
     to_gui(generation, [this, report] { emit commandReport(report); });
+  }
+}
+
+void LinkWorker::sendController(const QByteArray& file, protocol::SetController params,
+                                const QString& description) {
+  const std::uint64_t generation = generation_;
+  const QByteArray digest = QCryptographicHash::hash(file, QCryptographicHash::Sha256);
+  params.sha256.assign(digest.begin(), digest.end());
+  boost::asio::post(io_->context, [this, file, params, description, generation]() mutable {
+    Session* s = io_->session.get();
+    if (s && s->generation == generation) {
+      params.transfer_id = s->link->broadcast_transfer(
+          protocol::ContentKind::controller_json,
+          std::span(reinterpret_cast<const std::uint8_t*>(file.constData()),
+                    static_cast<std::size_t>(file.size())));
+    }
+    // The command follows the transfer's chunks on the same socket; a lost chunk shows as the
+    // agent's "no controller file with sha256 ... received".
+    submit_command(protocol::CommandKind::set_controller, protocol::encode_struct(params),
+                   description, generation);
   });
 }
 
@@ -153,6 +182,34 @@ void LinkWorker::report_dropped_thumbnail(std::uint32_t transfer_id, const QStri
                        .arg(thumbnails_dropped_));
   }
   emit thumbnailDropped(reason);
+}
+
+void LinkWorker::receive_controller_file(const protocol::Transfer& transfer,
+                                         std::uint64_t generation) {
+  auto file = protocol::decode_controller_file(transfer.data);
+  QString problem;
+  if (!file) {
+    problem = QString::fromStdString(file.error());
+  } else {
+    const QByteArray digest = QCryptographicHash::hash(
+        QByteArray::fromStdString(file->text), QCryptographicHash::Sha256);
+    if (!std::equal(digest.begin(), digest.end(), file->info.sha256.begin(),
+                    file->info.sha256.end(), [](char a, std::uint8_t b) {
+                      return static_cast<std::uint8_t>(a) == b;
+                    })) {
+      problem = QStringLiteral("controller_file: the SHA-256 of %1 v%2 does not match its file")
+                    .arg(QString::fromStdString(file->info.slot))
+                    .arg(file->info.version);
+    }
+  }
+  if (!problem.isEmpty()) {
+    const QString line = QStringLiteral("controller file transfer %1 dropped: %2")
+                             .arg(transfer.transfer_id)
+                             .arg(problem);
+    to_gui(generation, [this, line] { emit eventLine(line); });
+    return;
+  }
+  to_gui(generation, [this, f = std::move(*file)] { emit controllerFileReceived(f); });
 }
 
 void LinkWorker::start_session(const LinkTarget& target, std::uint64_t generation) {
@@ -201,11 +258,18 @@ void LinkWorker::start_session(const LinkTarget& target, std::uint64_t generatio
       to_gui(generation, [this, t = *tr] { emit trackingStateReceived(t); });
     } else if (const auto* rs = std::get_if<protocol::RecordingStatus>(&in.message)) {
       to_gui(generation, [this, r = *rs] { emit recordingStatusReceived(r); });
+    } else if (const auto* ps = std::get_if<protocol::ProbationStatus>(&in.message)) {
+      to_gui(generation, [this, p = *ps] { emit probationStatusReceived(p); });
     }
   };
   s->link->on_transfer = [this, generation, raw](const link::Endpoint& from,
                                                  protocol::Transfer transfer) {
-    if (from != raw->agent || transfer.content != protocol::ContentKind::thumbnail_jpeg) return;
+    if (from != raw->agent) return;
+    if (transfer.content == protocol::ContentKind::controller_file) {
+      receive_controller_file(transfer, generation);
+      return;
+    }
+    if (transfer.content != protocol::ContentKind::thumbnail_jpeg) return;
     const std::int64_t arrived_ns = link::steady_now_ns();  // before decoding: age counts it
     // Decoded here, off the GUI thread; a bad one is counted and reported, never shown.
     auto decoded = decode_thumbnail_frame(transfer.data);

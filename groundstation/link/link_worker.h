@@ -23,6 +23,8 @@
 #include "link/link_snapshot.h"
 #include "link/link_target.h"
 #include "link/thumbnail_frame.h"
+#include "protocol/chunking.h"
+#include "protocol/controller_file.h"
 #include "protocol/schema.h"
 
 namespace vireo::gslink {
@@ -54,6 +56,11 @@ class LinkWorker : public QObject {
   /// operator asked for, carried into the reports.
   void sendCommand(protocol::CommandKind kind, std::vector<std::uint8_t> body,
                    const QString& description);
+  /// Sends a controller file for `params.slot` (a controller_json transfer), then set_controller
+  /// naming it by its SHA-256 (filled in here, with the transfer id): the agent installs it on
+  /// the probation `params` asks for. Reports as sendCommand().
+  void sendController(const QByteArray& file, protocol::SetController params,
+                      const QString& description);
   /// Zeroes this end's link statistics.
   void resetStats();
 
@@ -80,6 +87,11 @@ class LinkWorker : public QObject {
   void trackingStateReceived(const vireo::protocol::TrackingState& state);
   /// The agent's flight log (with every AgentHealth): recording, its file, size and drops.
   void recordingStatusReceived(const vireo::protocol::RecordingStatus& status);
+  /// A controller version's probation on the agent: started, time left, kept, rolled back.
+  void probationStatusReceived(const vireo::protocol::ProbationStatus& status);
+  /// A controller_file transfer (the answer to get_controller) whose SHA-256 matched its file; a
+  /// malformed or mismatched one is reported as an eventLine and not emitted.
+  void controllerFileReceived(const vireo::protocol::ControllerFile& file);
   /// Every thumbnail_jpeg transfer that decoded (header and JPEG, both on the io thread).
   void thumbnailReceived(const vireo::gslink::ThumbnailFrame& frame);
   /// A thumbnail transfer that did not decode, with the reason ("thumbnail: jpeg_bytes 5000 but
@@ -99,6 +111,10 @@ class LinkWorker : public QObject {
   template <class F>
   void to_gui(std::uint64_t generation, F f);
   void report_dropped_thumbnail(std::uint32_t transfer_id, const QString& reason);
+  // io thread only:
+  void submit_command(protocol::CommandKind kind, const std::vector<std::uint8_t>& body,
+                      const QString& description, std::uint64_t generation);
+  void receive_controller_file(const protocol::Transfer& transfer, std::uint64_t generation);
   // io thread only:
   void start_session(const LinkTarget& target, std::uint64_t generation);
   void stop_session();

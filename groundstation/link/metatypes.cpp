@@ -13,6 +13,8 @@ void register_link_metatypes() {
   qRegisterMetaType<vireo::protocol::StereoEstimate>("vireo::protocol::StereoEstimate");
   qRegisterMetaType<vireo::protocol::TrackingState>("vireo::protocol::TrackingState");
   qRegisterMetaType<vireo::protocol::RecordingStatus>("vireo::protocol::RecordingStatus");
+  qRegisterMetaType<vireo::protocol::ProbationStatus>("vireo::protocol::ProbationStatus");
+  qRegisterMetaType<vireo::protocol::ControllerFile>("vireo::protocol::ControllerFile");
 }
 
 }  // namespace vireo::gslink

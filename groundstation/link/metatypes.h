@@ -7,6 +7,7 @@
 #include "link/command_report.h"
 #include "link/link_snapshot.h"
 #include "link/thumbnail_frame.h"
+#include "protocol/controller_file.h"
 #include "protocol/schema.h"
 
 Q_DECLARE_METATYPE(vireo::gslink::LinkSnapshot)
@@ -18,6 +19,8 @@ Q_DECLARE_METATYPE(vireo::gslink::ThumbnailFrame)
 Q_DECLARE_METATYPE(vireo::protocol::AttitudeEstimate)
 Q_DECLARE_METATYPE(vireo::protocol::StereoEstimate)
 Q_DECLARE_METATYPE(vireo::protocol::TrackingState)
+Q_DECLARE_METATYPE(vireo::protocol::ProbationStatus)
+Q_DECLARE_METATYPE(vireo::protocol::ControllerFile)
 
 namespace vireo::gslink {
 

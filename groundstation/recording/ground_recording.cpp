@@ -49,6 +49,8 @@ GroundRecording::GroundRecording(gslink::LinkWorker& worker, QObject* parent)
   connect(&worker_, &LinkWorker::trackingStateReceived, this, [this](const auto& m) { record(m); });
   connect(&worker_, &LinkWorker::recordingStatusReceived, this,
           [this](const auto& m) { record(m); });
+  connect(&worker_, &LinkWorker::probationStatusReceived, this,
+          [this](const auto& m) { record(m); });
   connect(&worker_, &LinkWorker::thumbnailReceived, this, &GroundRecording::onThumbnail);
   connect(&worker_, &LinkWorker::commandReport, this, &GroundRecording::onCommand);
   connect(&worker_, &LinkWorker::eventLine, this, &GroundRecording::onEventLine);

@@ -305,6 +305,13 @@ std::uint32_t Link::broadcast_transfer(ContentKind content, std::span<const std:
   return id;
 }
 
+std::uint32_t Link::send_transfer(const Endpoint& to, ContentKind content,
+                                  std::span<const std::uint8_t> data) {
+  const std::uint32_t id = next_transfer_id_++;
+  for (const Chunk& c : split(id, content, data)) send(to, c);
+  return id;
+}
+
 std::optional<std::uint32_t> Link::send_command(CommandKind kind, std::vector<std::uint8_t> body) {
   for (auto& [e, p] : peers_) {
     if (p->role != Role::agent || !p->heard) continue;

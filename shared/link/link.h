@@ -99,6 +99,9 @@ class Link {
   /// Sends a transfer, chunked, to every live peer. Returns its transfer id.
   std::uint32_t broadcast_transfer(protocol::ContentKind content,
                                    std::span<const std::uint8_t> data);
+  /// Sends a transfer, chunked, to one peer. Returns its transfer id.
+  std::uint32_t send_transfer(const Endpoint& to, protocol::ContentKind content,
+                              std::span<const std::uint8_t> data);
   /// Queues a command for the first agent peer, retried until acked. Returns its id, or nothing
   /// when no agent has been heard yet (its session id is needed to address the command).
   std::optional<std::uint32_t> send_command(protocol::CommandKind kind,

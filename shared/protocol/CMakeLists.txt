@@ -1,5 +1,5 @@
 vireo_library(protocol
   SOURCES auth.cpp chunking.cpp codec.cpp commands.cpp frame.cpp replay.cpp stats.cpp
-          thumbnail.cpp
+          thumbnail.cpp controller_file.cpp
   DEPS vireo::base
   PRIVATE_DEPS OpenSSL::Crypto)

@@ -24,6 +24,8 @@ const char* to_string(MessageType t) {
       return "stereo_estimate";
     case MessageType::recording_status:
       return "recording_status";
+    case MessageType::probation_status:
+      return "probation_status";
   }
   return "unknown";
 }
@@ -46,6 +48,8 @@ const char* to_string(CommandKind k) {
       return "release_template";
     case CommandKind::set_heading_control:
       return "set_heading_control";
+    case CommandKind::get_controller:
+      return "get_controller";
   }
   return "unknown";
 }
@@ -139,6 +143,8 @@ base::Result<Message, DropReason> decode_payload(MessageType type,
       return decode_as<StereoEstimate>(payload);
     case MessageType::recording_status:
       return decode_as<RecordingStatus>(payload);
+    case MessageType::probation_status:
+      return decode_as<ProbationStatus>(payload);
   }
   return DropReason::unknown_type;
 }

@@ -28,6 +28,7 @@ enum class MessageType : std::uint8_t {
   attitude_estimate = 8,
   stereo_estimate = 9,
   recording_status = 10,
+  probation_status = 11,
 };
 
 /// Who sent a datagram. Replay state is kept per (role, vehicle id).
@@ -42,13 +43,21 @@ enum class CommandKind : std::uint8_t {
   select_template = 6,      ///< body: SelectTemplate
   release_template = 7,     ///< body: empty
   set_heading_control = 8,  ///< body: SetHeadingControl
+  get_controller = 9,       ///< body: GetController; the file comes back as a controller_file
 };
 
 enum class AckResult : std::uint8_t { applied = 1, rejected = 2 };
 
 /// What a chunked transfer carries: thumbnail_jpeg = ThumbnailInfo then the JPEG (thumbnail.h);
-/// controller_json = a controller definition file (docs/fuzzy.md), UTF-8.
-enum class ContentKind : std::uint8_t { blob = 1, thumbnail_jpeg = 2, controller_json = 3 };
+/// controller_json = a controller definition file (docs/fuzzy.md), UTF-8, ground station to
+/// agent; controller_file = ControllerFileInfo then the file (controller_file.h), agent to ground
+/// station, the answer to get_controller.
+enum class ContentKind : std::uint8_t {
+  blob = 1,
+  thumbnail_jpeg = 2,
+  controller_json = 3,
+  controller_file = 4,
+};
 
 // Field descriptors: `v(name, member, unit, description)`; `bound` caps strings (bytes) and lists
 // (entries) so a decoder never allocates more than the schema allows.
@@ -280,19 +289,114 @@ struct SetHealthRate {
 };
 
 /// Body of CommandKind::set_controller: install the definition that arrived as a
-/// controller_json transfer with this SHA-256 (the transfer id is a hint; the hash decides).
+/// controller_json transfer with this SHA-256 (the transfer id is a hint; the hash decides), on
+/// probation: the agent rolls the slot back by itself when a limit is crossed in the window
+/// (ProbationStatus tells how it went; docs/fuzzy.md, "Probation").
 struct SetController {
+  /// probation_flags bits.
+  static constexpr std::uint8_t kRollbackOnTargetLost = 1;
+  static constexpr std::uint8_t kRollbackOnLinkLost = 2;
+
   std::string slot;
   std::uint32_t transfer_id = 0;
   std::vector<std::uint8_t> sha256;
+  float probation_s = 10;
+  float max_error_rms_px = 120;
+  float max_error_px = 100;
+  std::uint8_t probation_flags = kRollbackOnTargetLost | kRollbackOnLinkLost;
 
   template <class V>
   void visit(V& v) {
     v("slot", bounded(slot, 16), "", "pan, tilt or heading");
     v("transfer_id", transfer_id, "", "the sender's transfer that carried the file");
     v("sha256", bounded(sha256, 32), "", "SHA-256 of the file (32 bytes)");
+    v("probation_s", probation_s, "s", "probation window, 0..600; 0 = kept at once");
+    v("max_error_rms_px", max_error_rms_px, "px",
+      "roll back when the slot's error input, RMS over the window so far, is above this (judged "
+      "after 1 s of tracking); 0 = no limit");
+    v("max_error_px", max_error_px, "px",
+      "roll back when the slot's error input's magnitude is above this on 2 tracked frames in a "
+      "row (a controller running away); 0 = no limit");
+    v("probation_flags", probation_flags, "",
+      "roll back when: 1 = the target is lost, 2 = the link is lost (bits)");
   }
   bool operator==(const SetController&) const = default;
+};
+
+/// Body of CommandKind::get_controller: send back the file a version of a slot was installed
+/// from (a controller_file transfer to the sender).
+struct GetController {
+  std::string slot;
+  std::uint64_t version = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("slot", bounded(slot, 16), "", "pan, tilt or heading");
+    v("version", version, "", "a version the slot holds; 0 = the running one");
+  }
+  bool operator==(const GetController&) const = default;
+};
+
+/// A controller version a slot holds.
+struct HeldVersion {
+  std::uint64_t version = 0;
+  template <class V>
+  void visit(V& v) {
+    v("version", version, "", "a version the slot can roll back to");
+  }
+  bool operator==(const HeldVersion&) const = default;
+};
+
+/// Heads a controller_file transfer: which file follows (controller_file.h).
+struct ControllerFileInfo {
+  std::string slot;
+  std::uint64_t version = 0;
+  std::uint8_t running = 0;
+  std::vector<std::uint8_t> sha256;
+  std::vector<HeldVersion> held;
+  std::uint32_t file_bytes = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("slot", bounded(slot, 16), "", "pan, tilt or heading");
+    v("version", version, "", "the version the file was installed as");
+    v("running", running, "", "1 = the version running when it was sent");
+    v("sha256", bounded(sha256, 32), "", "SHA-256 of the file");
+    v("held", bounded(held, 64), "", "every version the slot holds now, oldest first");
+    v("file_bytes", file_bytes, "B", "size of the file that follows");
+  }
+  bool operator==(const ControllerFileInfo&) const = default;
+};
+
+/// How the probation of a controller version goes: sent when it starts and ends, and with every
+/// AgentHealth while it runs and for 10 s after.
+struct ProbationStatus {
+  static constexpr MessageType kType = MessageType::probation_status;
+  std::string slot;
+  std::uint64_t version = 0;
+  std::uint64_t fallback_version = 0;
+  std::uint8_t state = 0;
+  float window_s = 0;
+  float time_left_s = 0;
+  float error_rms_px = 0;
+  std::uint32_t samples = 0;
+  std::string reason;
+
+  template <class V>
+  void visit(V& v) {
+    v("slot", bounded(slot, 16), "", "pan, tilt or heading");
+    v("version", version, "", "the version on probation");
+    v("fallback_version", fallback_version, "", "what a rollback returns to");
+    v("state", state, "",
+      "1 on probation, 2 kept, 3 rolled back, 4 ended by the operator (another version or a "
+      "rollback)");
+    v("window_s", window_s, "s", "the probation window");
+    v("time_left_s", time_left_s, "s", "left of the window; 0 once decided");
+    v("error_rms_px", error_rms_px, "px", "the slot's error input, RMS over the window so far");
+    v("samples", samples, "", "tracked samples in that RMS");
+    v("reason", bounded(reason, 200), "", "why it was rolled back, or what the window saw");
+  }
+  bool operator==(const ProbationStatus&) const = default;
 };
 
 /// Body of CommandKind::rollback_controller: run an earlier version again.
@@ -464,6 +568,7 @@ struct TrackingState {
   float match_score = 0;
   std::string reason;
   float err_u_px = 0, err_v_px = 0, derr_u_px = 0, derr_v_px = 0;
+  float bearing_u_px = 0;
   float pan_move_cnt = 0, tilt_move_cnt = 0, heading_change_rad = 0;
   float pan_cmd = 0, tilt_cmd = 0;
   std::uint8_t heading_enabled = 0, heading_engaged = 0;
@@ -490,6 +595,9 @@ struct TrackingState {
       "controller input: target minus image centre, + down, less the servo shift still to come");
     v("derr_u_px", derr_u_px, "px/frame", "controller input: change of err_u_px");
     v("derr_v_px", derr_v_px, "px/frame", "controller input: change of err_v_px");
+    v("bearing_u_px", bearing_u_px, "px",
+      "heading controller input: the target's bearing from the vehicle's heading (err_u_px plus "
+      "the pan's offset from straight ahead)");
     v("pan_move_cnt", pan_move_cnt, "count", "pan controller output this frame");
     v("tilt_move_cnt", tilt_move_cnt, "count", "tilt controller output this frame");
     v("heading_change_rad", heading_change_rad, "rad", "heading controller output this frame");
@@ -584,20 +692,21 @@ struct StereoEstimate {
 };
 
 using Message = std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState,
-                             TrackingState, AttitudeEstimate, StereoEstimate, RecordingStatus>;
+                             TrackingState, AttitudeEstimate, StereoEstimate, RecordingStatus,
+                             ProbationStatus>;
 
 /// Enum values a decoder accepts; anything else is a malformed payload.
 constexpr bool is_known(Role r) {
   return r >= Role::agent && r <= Role::probe;
 }
 constexpr bool is_known(CommandKind k) {
-  return k >= CommandKind::set_health_rate && k <= CommandKind::set_heading_control;
+  return k >= CommandKind::set_health_rate && k <= CommandKind::get_controller;
 }
 constexpr bool is_known(AckResult r) {
   return r == AckResult::applied || r == AckResult::rejected;
 }
 constexpr bool is_known(ContentKind c) {
-  return c >= ContentKind::blob && c <= ContentKind::controller_json;
+  return c >= ContentKind::blob && c <= ContentKind::controller_file;
 }
 
 const char* to_string(MessageType t);

@@ -12,7 +12,7 @@
 
 namespace vireo::protocol {
 
-inline constexpr int kMessageTypeSlots = 11;  ///< MessageType values 1..10, index 0 unused
+inline constexpr int kMessageTypeSlots = 12;  ///< MessageType values 1..11, index 0 unused
 
 /// Everything a link panel shows. Not thread-safe; snapshot() copies out.
 class LinkStats {

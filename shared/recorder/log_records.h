@@ -22,7 +22,7 @@ namespace vireo::recorder {
 inline constexpr std::string_view kEventsTopic = "/events";
 
 /// The event kinds, in the order docs/log-format.md describes them.
-inline constexpr std::array<std::string_view, 16> kEventKinds = {
+inline constexpr std::array<std::string_view, 17> kEventKinds = {
     "start",                 // recording started (text: what runs)
     "stop",                  // recording stops (text: why)
     "source_opened",         // text: the source and its cameras
@@ -32,6 +32,7 @@ inline constexpr std::array<std::string_view, 16> kEventKinds = {
     "template_released",     // (the command fields)
     "command",               // command_id, command, result, reason
     "controller_installed",  // slot, version, sha256, attachment (the whole file)
+    "probation",             // slot, version, result (on_probation, kept, rolled_back, ended), reason
     "link_lost",             // text: the peer
     "link_regained",         // text: the peer
     "target_lost",           // camera, frame_stamp_ns

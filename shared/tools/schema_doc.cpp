@@ -179,6 +179,22 @@ template <>
 const char* name_of<SetHeadingControl>() {
   return "SetHeadingControl";
 }
+template <>
+const char* name_of<GetController>() {
+  return "GetController";
+}
+template <>
+const char* name_of<HeldVersion>() {
+  return "HeldVersion";
+}
+template <>
+const char* name_of<ControllerFileInfo>() {
+  return "ControllerFileInfo";
+}
+template <>
+const char* name_of<ProbationStatus>() {
+  return "ProbationStatus";
+}
 
 template <class T>
 std::string DocVisitor::struct_name() {
@@ -218,6 +234,7 @@ std::string schema_markdown() {
   message<AttitudeEstimate>(os);
   message<StereoEstimate>(os);
   message<RecordingStatus>(os);
+  message<ProbationStatus>(os);
   os << "## Nested structures\n\n";
   table<LinkCounters>(os, "");
   table<LoopStat>(os, "");
@@ -229,6 +246,10 @@ std::string schema_markdown() {
   table<SetThumbnails>(os, " (body of command `set_thumbnails`; also in AgentHealth)");
   table<SetController>(os, " (body of command `set_controller`)");
   table<RollbackController>(os, " (body of command `rollback_controller`)");
+  table<GetController>(os, " (body of command `get_controller`)");
+  table<HeldVersion>(os, "");
+  table<ControllerFileInfo>(os,
+                            " (start of a `controller_file` transfer; the file's bytes follow)");
   table<PixelPoint>(os, "");
   table<SelectTemplate>(os, " (body of command `select_template`)");
   table<SetHeadingControl>(os, " (body of command `set_heading_control`)");

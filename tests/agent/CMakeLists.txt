@@ -63,3 +63,12 @@ vireo_test(vireo-test-agent-flight-log SOURCES flight_log_test.cpp
 target_compile_definitions(vireo-test-agent-flight-log
   PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers"
           VIREO_VERSION="${PROJECT_VERSION}")
+
+find_package(nlohmann_json 3 REQUIRED)
+# Issue 16: get_controller and probation (kept, rolled back on a sign flip and on a silent
+# ground station) on the real agent.
+vireo_test(vireo-test-agent-probation SOURCES probation_test.cpp
+           DEPS vireo_agent_test_support vireo::control nlohmann_json::nlohmann_json
+           LABELS integration)
+target_compile_definitions(vireo-test-agent-probation
+  PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")

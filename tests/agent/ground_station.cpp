@@ -59,12 +59,17 @@ GroundStation::GroundStation(const link::Endpoint& agent, const Key& key) {
         std::lock_guard lock(mutex_);
         tracking_.push_back(*t);
         changed_.notify_all();
+      } else if (const auto* p = std::get_if<ProbationStatus>(&in.message)) {
+        std::lock_guard lock(mutex_);
+        probation_.push_back(*p);
+        changed_.notify_all();
       }
     };
     link_->on_transfer = [this](const link::Endpoint&, Transfer t) {
-      if (t.content != ContentKind::thumbnail_jpeg) return;
       std::lock_guard lock(mutex_);
-      thumbnails_.push_back(std::move(t.data));
+      if (t.content == ContentKind::thumbnail_jpeg) thumbnails_.push_back(std::move(t.data));
+      if (t.content == ContentKind::controller_file) controller_files_.push_back(std::move(t.data));
+      changed_.notify_all();
     };
     link_->on_command_outcome = [this](const CommandOutcome& o) {
       std::lock_guard lock(mutex_);
@@ -153,6 +158,16 @@ std::vector<std::vector<std::uint8_t>> GroundStation::thumbnails(std::size_t fro
   std::lock_guard lock(mutex_);
   if (from >= thumbnails_.size()) return {};
   return {thumbnails_.begin() + static_cast<std::ptrdiff_t>(from), thumbnails_.end()};
+}
+
+std::vector<ProbationStatus> GroundStation::probation_statuses() const {
+  std::lock_guard lock(mutex_);
+  return probation_;
+}
+
+std::vector<std::vector<std::uint8_t>> GroundStation::controller_files() const {
+  std::lock_guard lock(mutex_);
+  return controller_files_;
 }
 
 std::vector<CommandOutcome> GroundStation::outcomes() const {

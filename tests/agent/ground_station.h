@@ -92,6 +92,23 @@ class GroundStation {
   std::vector<protocol::TrackingState> tracking_states() const;
   /// Every completed thumbnail_jpeg transfer's bytes, in arrival order, from the `from`th on.
   std::vector<std::vector<std::uint8_t>> thumbnails(std::size_t from = 0) const;
+  /// Every ProbationStatus received, in arrival order.
+  std::vector<protocol::ProbationStatus> probation_statuses() const;
+  /// Waits for a ProbationStatus (any received so far counts) that satisfies `pred`; the first.
+  template <class P>
+  std::optional<protocol::ProbationStatus> wait_probation(P pred,
+                                                          std::chrono::milliseconds timeout) const {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::unique_lock lock(mutex_);
+    while (true) {
+      for (const protocol::ProbationStatus& s : probation_) {
+        if (pred(s)) return s;
+      }
+      if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) return std::nullopt;
+    }
+  }
+  /// Every completed controller_file transfer's bytes, in arrival order.
+  std::vector<std::vector<std::uint8_t>> controller_files() const;
   /// Every command outcome the link reported, in order.
   std::vector<protocol::CommandOutcome> outcomes() const;
   /// Sends a chunked transfer to the agent; returns its transfer id.
@@ -123,6 +140,8 @@ class GroundStation {
   std::vector<std::vector<std::uint8_t>> thumbnails_;
   std::vector<std::vector<std::uint8_t>> sent_;
   std::vector<protocol::CommandOutcome> outcomes_;
+  std::vector<protocol::ProbationStatus> probation_;
+  std::vector<std::vector<std::uint8_t>> controller_files_;
 };
 
 }  // namespace vireo::testing

@@ -7,3 +7,5 @@ vireo_test(protocol_commands_test SOURCES commands_test.cpp DEPS vireo::protocol
 vireo_test(protocol_stats_test SOURCES stats_test.cpp DEPS vireo::protocol LABELS unit)
 vireo_test(protocol_fuzz_test SOURCES fuzz_test.cpp DEPS vireo::protocol LABELS unit)
 vireo_test(protocol_thumbnail_test SOURCES thumbnail_test.cpp DEPS vireo::protocol LABELS unit)
+vireo_test(protocol_controller_file_test SOURCES controller_file_test.cpp DEPS vireo::protocol
+           LABELS unit)

@@ -136,7 +136,8 @@ class CodecBounds : public ::testing::Test {};
 using WithBounds =
     ::testing::Types<AgentHealth, Command, CommandAck, Chunk, LoopStat, LinkCounters, SetThumbnails,
                      SetController, ThumbnailInfo, TrackingState, RecordingStatus, AttitudeEstimate,
-                     StereoEstimate, SelectTemplate>;
+                     StereoEstimate, SelectTemplate, GetController, ControllerFileInfo,
+                     ProbationStatus>;
 TYPED_TEST_SUITE(CodecBounds, WithBounds);
 
 TYPED_TEST(CodecBounds, LengthOverTheBoundFailsWithoutAllocatingIt) {
@@ -221,8 +222,9 @@ TEST(Codec, EveryMessageTypeDecodesByItsTypeCode) {
       random_value<Command>(rng, false),        random_value<CommandAck>(rng, false),
       random_value<Chunk>(rng, false),          random_value<VehicleState>(rng, false),
       random_value<TrackingState>(rng, false),  random_value<AttitudeEstimate>(rng, false),
-      random_value<StereoEstimate>(rng, false), random_value<RecordingStatus>(rng, false)};
-  static_assert(std::variant_size_v<Message> == 10, "a new message type needs a line above");
+      random_value<StereoEstimate>(rng, false), random_value<RecordingStatus>(rng, false),
+      random_value<ProbationStatus>(rng, false)};
+  static_assert(std::variant_size_v<Message> == 11, "a new message type needs a line above");
   for (const Message& m : messages) {
     const auto bytes = encode_payload(m);
     auto decoded = decode_payload(type_of(m), bytes);
@@ -231,7 +233,7 @@ TEST(Codec, EveryMessageTypeDecodesByItsTypeCode) {
     EXPECT_EQ(*decoded, m);
     EXPECT_STRNE(to_string(type_of(m)), "unknown");
   }
-  for (int raw : {0, 11, 12, 200, 255}) {
+  for (int raw : {0, 12, 13, 200, 255}) {
     auto r = decode_payload(static_cast<MessageType>(raw), encode_payload(messages[0]));
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error(), DropReason::unknown_type) << raw;
@@ -282,6 +284,7 @@ TEST(Frame, SealOpenRoundTripForEveryTypeWithRandomHeaders) {
   frame_round_trip<CommandAck>(rng, auth, 2000);
   frame_round_trip<Chunk>(rng, auth, 2000);
   frame_round_trip<RecordingStatus>(rng, auth, 2000);
+  frame_round_trip<ProbationStatus>(rng, auth, 2000);
 }
 
 TEST(Frame, HeaderLayoutIsTheDocumentedOne) {

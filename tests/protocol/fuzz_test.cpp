@@ -18,7 +18,7 @@ namespace {
 using testing::random_value;
 
 Message random_message(std::mt19937_64& rng) {
-  switch (rng() % 10) {
+  switch (rng() % 11) {
     case 0:
       return random_value<Heartbeat>(rng);
     case 1:
@@ -37,6 +37,8 @@ Message random_message(std::mt19937_64& rng) {
       return random_value<StereoEstimate>(rng);
     case 8:
       return random_value<RecordingStatus>(rng);
+    case 9:
+      return random_value<ProbationStatus>(rng);
     default:
       return random_value<Chunk>(rng);
   }
