@@ -16,3 +16,9 @@ target_compile_definitions(groundstation_tests PRIVATE
   VIREO_AGENT_PATH="$<TARGET_FILE:vireo-agent>")
 add_dependencies(groundstation_tests vireo-agent)
 
+
+# The fuzzy tuner's views: the output surface against direct evaluation, and its heat map.
+vireo_test(groundstation_fuzzyview_tests SOURCES qt_environment.cpp surface_test.cpp
+  DEPS vireo::gsfuzzyview vireo::fuzzy_io Qt6::Test LABELS groundstation gui)
+target_compile_definitions(groundstation_fuzzyview_tests PRIVATE
+  VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
