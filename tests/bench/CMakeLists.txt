@@ -46,3 +46,13 @@ add_executable(vireo-bench-flight-log flight_log_bench.cpp)
 target_link_libraries(vireo-bench-flight-log PRIVATE vireo_options vireo::runtime opencv_core
                                                      opencv_imgproc opencv_imgcodecs
                                                      benchmark::benchmark)
+
+# The fuzzy tuner: a controller's surface within 20 ms of an edit (compile included), and the
+# surface view's paints. Needs the ground station's Qt libraries.
+if(TARGET vireo::gsfuzzyview)
+  add_executable(vireo-bench-tuner tuner_bench.cpp)
+  target_link_libraries(vireo-bench-tuner PRIVATE vireo_options vireo::gsfuzzyview vireo::fuzzy_io
+                                                  benchmark::benchmark)
+  target_compile_definitions(vireo-bench-tuner PRIVATE
+    VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
+endif()
