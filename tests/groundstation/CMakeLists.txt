@@ -16,3 +16,8 @@ target_compile_definitions(groundstation_tests PRIVATE
   VIREO_AGENT_PATH="$<TARGET_FILE:vireo-agent>")
 add_dependencies(groundstation_tests vireo-agent)
 
+# The fuzzy controller views, offscreen: drags at the handles' pixels and what they change.
+vireo_test(groundstation_fuzzyview_tests SOURCES qt_environment.cpp variable_view_test.cpp
+  DEPS vireo::gsfuzzyview vireo::fuzzy_io Qt6::Test LABELS groundstation gui)
+target_compile_definitions(groundstation_fuzzyview_tests PRIVATE
+  VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
