@@ -13,7 +13,9 @@ using fuzzy::Shape;
 // Layout fractions (sector, plateau, zero_plateau) live in [0, 1].
 const double kFractionStep = rounding_step(1.0);
 
-double centre_of(const fuzzy::Variable& v) { return 0.5 * (v.min + v.max); }
+double centre_of(const fuzzy::Variable& v) {
+  return 0.5 * (v.min + v.max);
+}
 
 // The peak above the middle and the middle one: the plateau handles sit between them.
 struct MiddlePeaks {
@@ -32,7 +34,9 @@ bool layout_ok(const fuzzy::Variable& v) {
   return fuzzy::validate_layout(*v.layout, "layout").empty() && v.max > v.min;
 }
 
-bool has_sector(const fuzzy::Layout& layout) { return layout.count >= 5; }
+bool has_sector(const fuzzy::Layout& layout) {
+  return layout.count >= 5;
+}
 
 void add_layout_handles(const fuzzy::Variable& v, std::vector<Handle>& out) {
   const fuzzy::Layout& l = *v.layout;
@@ -46,7 +50,8 @@ void add_layout_handles(const fuzzy::Variable& v, std::vector<Handle>& out) {
   const int mid = l.count / 2;
   const MiddlePeaks p = middle_peaks(v);
   const double zero = l.zero_plateau.value_or(l.plateau);
-  out.push_back({HandleKind::plateau, mid + 1, -1, p.next - l.plateau * (p.next - p.mid), 1.0, true});
+  out.push_back(
+      {HandleKind::plateau, mid + 1, -1, p.next - l.plateau * (p.next - p.mid), 1.0, true});
   out.push_back({HandleKind::zero_plateau, mid, -1, p.mid + zero * (p.next - p.mid), 1.0, true});
 }
 
@@ -91,7 +96,8 @@ double ordered(const std::vector<double>& p, int i, double x, const fuzzy::Varia
   double lo = v.min;
   double hi = v.max;
   if (i > 0) lo = std::max(lo, p[static_cast<std::size_t>(i) - 1]);
-  if (static_cast<std::size_t>(i) + 1 < p.size()) hi = std::min(hi, p[static_cast<std::size_t>(i) + 1]);
+  if (static_cast<std::size_t>(i) + 1 < p.size())
+    hi = std::min(hi, p[static_cast<std::size_t>(i) + 1]);
   if (lo > hi) return p[static_cast<std::size_t>(i)];  // neighbours beyond the range: stay
   return std::clamp(x, lo, hi);
 }

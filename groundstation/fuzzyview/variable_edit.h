@@ -22,9 +22,9 @@ enum class HandleKind : std::uint8_t {
 
 struct Handle {
   HandleKind kind = HandleKind::param;
-  int term = -1;   ///< the term it belongs to; -1 for the sector edges
-  int param = -1;  ///< kind == param: the parameter's index
-  double x = 0.0;  ///< where, in the variable's units
+  int term = -1;    ///< the term it belongs to; -1 for the sector edges
+  int param = -1;   ///< kind == param: the parameter's index
+  double x = 0.0;   ///< where, in the variable's units
   double mu = 0.0;  ///< at which membership (its height on the plot)
   bool draggable = true;
 };

@@ -1,12 +1,9 @@
 #include "fuzzyview/variable_view.h"
 
-#include <QEvent>
 #include <QFontMetricsF>
 #include <QMouseEvent>
-#include <QPainter>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "fuzzy/layout.h"
@@ -17,18 +14,9 @@ namespace vireo::gsfuzzyview {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kHandleSize = 6.0;      // drawn
-constexpr double kHandleHit = 8.0;       // grabbed within this many pixels, either axis
-constexpr double kCurveHit = 5.0;        // a click this close to a curve selects its term
-constexpr double kCoincidentPx = 0.5;    // handles closer than this are one under the pointer
-
-// Tableau 10: distinct on light and dark backgrounds.
-const std::array<QColor, 10> kPalette = {
-    QColor(31, 119, 180), QColor(255, 127, 14),  QColor(44, 160, 44),  QColor(214, 39, 40),
-    QColor(148, 103, 189), QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127),
-    QColor(188, 189, 34), QColor(23, 190, 207)};
-
-QColor colour_of(int term) { return kPalette[static_cast<std::size_t>(term) % kPalette.size()]; }
+constexpr double kHandleHit = 8.0;     // grabbed within this many pixels, either axis
+constexpr double kCurveHit = 5.0;      // a click this close to a curve selects its term
+constexpr double kCoincidentPx = 0.5;  // handles closer than this are one under the pointer
 
 double distance_to_segment(QPointF p, QPointF a, QPointF b) {
   const QPointF ab = b - a;
@@ -115,8 +103,12 @@ QPointF VariableView::positionOf(HandleKind kind) const {
   return {kNaN, kNaN};
 }
 
-QPointF VariableView::sectorHandlePosition() const { return positionOf(HandleKind::sector_high); }
-QPointF VariableView::plateauHandlePosition() const { return positionOf(HandleKind::plateau); }
+QPointF VariableView::sectorHandlePosition() const {
+  return positionOf(HandleKind::sector_high);
+}
+QPointF VariableView::plateauHandlePosition() const {
+  return positionOf(HandleKind::plateau);
+}
 QPointF VariableView::zeroPlateauHandlePosition() const {
   return positionOf(HandleKind::zero_plateau);
 }
@@ -125,8 +117,11 @@ void VariableView::rebuild() {
   layer_dirty_ = true;
   const QFontMetricsF fm(font());
   const double line = fm.height();
-  plot_ = QRectF(rect()).adjusted(fm.horizontalAdvance("0.5") + 10.0, line + 6.0, -14.0,
-                                  -(2.0 * line + 8.0));
+  // Room for the end labels, centred under the ends, and the names above the peaks.
+  const double left = std::max(fm.horizontalAdvance("0.5") + 10.0,
+                               fm.horizontalAdvance(formatValue(variable_.min)) / 2 + 4.0);
+  const double right = std::max(14.0, fm.horizontalAdvance(formatValue(variable_.max)) / 2 + 4.0);
+  plot_ = QRectF(rect()).adjusted(left, line + 6.0, -right, -(2.0 * line + 8.0));
   terms_.clear();
   handles_.clear();
   curves_.clear();
@@ -194,9 +189,9 @@ void VariableView::refreshStatus() {
                                 static_cast<qsizetype>(fuzzy::shape_name(t.shape).size()));
     const auto names = fuzzy::param_names(t.shape);
     for (std::size_t i = 0; i < t.params.size() && i < names.size(); ++i) {
-      status_ += QString("  %1 %2")
-                     .arg(QString::fromUtf8(names[i].data(), static_cast<qsizetype>(names[i].size())),
-                          formatValue(t.params[i]));
+      status_ += QString("  %1 %2").arg(
+          QString::fromUtf8(names[i].data(), static_cast<qsizetype>(names[i].size())),
+          formatValue(t.params[i]));
     }
   }
   if (variable_.layout) {
@@ -302,9 +297,10 @@ void VariableView::mouseMoveEvent(QMouseEvent* event) {
     if (x == drag_.handle.x) return;
     // Moving right takes the highest of the stacked parameters, left the lowest: the one free.
     const bool right = x > drag_.handle.x;
-    drag_.handle = *std::max_element(
-        drag_.coincident.begin(), drag_.coincident.end(),
-        [&](const Handle& a, const Handle& b) { return right ? a.param < b.param : a.param > b.param; });
+    drag_.handle = *std::max_element(drag_.coincident.begin(), drag_.coincident.end(),
+                                     [&](const Handle& a, const Handle& b) {
+                                       return right ? a.param < b.param : a.param > b.param;
+                                     });
     drag_.coincident.clear();
   }
   if (!drag_handle(variable_, drag_.handle, x)) return;
@@ -320,104 +316,6 @@ void VariableView::mouseReleaseEvent(QMouseEvent* event) {
   const bool changed = drag_.changed;
   drag_ = Drag{};
   if (changed) emit editFinished();
-}
-
-void VariableView::changeEvent(QEvent* event) {
-  QWidget::changeEvent(event);
-  if (event->type() == QEvent::FontChange || event->type() == QEvent::PaletteChange) {
-    rebuild();
-    update();
-  }
-}
-
-void VariableView::paintEvent(QPaintEvent*) {
-  const qreal dpr = devicePixelRatioF();
-  if (layer_.isNull() || layer_.size() != size() * dpr || layer_.devicePixelRatio() != dpr) {
-    layer_dirty_ = true;
-  }
-  if (layer_dirty_) {
-    layer_ = QPixmap(size() * dpr);
-    layer_.setDevicePixelRatio(dpr);
-    layer_.fill(palette().color(QPalette::Base));
-    QPainter layer(&layer_);
-    layer.setFont(font());
-    paintLayer(layer);
-    layer_dirty_ = false;
-  }
-  QPainter p(this);
-  p.drawPixmap(0, 0, layer_);
-  const fuzzy::Variable& v = variable_;
-  if (!problem_.isEmpty() || !std::isfinite(cursor_)) return;
-  const double line = QFontMetricsF(font()).height();
-  const double x = pixelOf(std::clamp(cursor_, v.min, v.max));
-  p.setPen(QPen(QColor(220, 0, 0), 1.0));
-  p.drawLine(QPointF(x, plot_.top()), QPointF(x, plot_.bottom()));
-  const QString unit = v.unit.empty() ? QString() : " " + QString::fromStdString(v.unit);
-  const QString label = formatValue(cursor_) + unit;
-  const double lw = QFontMetricsF(font()).horizontalAdvance(label) + 4.0;
-  const double lx = x + lw + 2.0 <= plot_.right() ? x + 2.0 : x - lw - 2.0;
-  p.drawText(QPointF(lx, plot_.top() + line * 0.8), label);
-}
-
-void VariableView::paintLayer(QPainter& p) {
-  const QColor text = palette().color(QPalette::Text);
-  if (!problem_.isEmpty()) {
-    p.setPen(text);
-    p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, problem_);
-    return;
-  }
-  const fuzzy::Variable& v = variable_;
-  const double line = QFontMetricsF(font()).height();
-  if (v.layout && v.layout->count >= 5) {
-    const double half = 0.5 * (v.max - v.min) * v.layout->sector;
-    const double x0 = pixelOf(0.5 * (v.min + v.max) - half);
-    const double x1 = pixelOf(0.5 * (v.min + v.max) + half);
-    p.fillRect(QRectF(x0, plot_.top(), x1 - x0, plot_.height()), QColor(255, 190, 0, 45));
-  }
-  // Axes, the ends and the middle of the range, the unit after the upper end.
-  p.setPen(palette().color(QPalette::Mid));
-  p.drawLine(plot_.bottomLeft(), plot_.bottomRight());
-  p.drawLine(plot_.bottomLeft(), plot_.topLeft());
-  p.drawLine(QPointF(plot_.left() - 3, plot_.top()), plot_.topLeft());
-  p.setPen(text);
-  const double row1 = plot_.bottom() + 3.0;
-  const double w = plot_.width() / 3.0;
-  p.drawText(QRectF(plot_.left() - w / 2, row1, w, line), Qt::AlignHCenter | Qt::AlignTop,
-             formatValue(v.min));
-  p.drawText(QRectF(plot_.center().x() - w / 2, row1, w, line), Qt::AlignHCenter | Qt::AlignTop,
-             formatValue(0.5 * (v.min + v.max)));
-  const QString unit = v.unit.empty() ? QString() : " " + QString::fromStdString(v.unit);
-  p.drawText(QRectF(plot_.right() - w, row1, w + 12.0, line), Qt::AlignRight | Qt::AlignTop,
-             formatValue(v.max) + unit);
-  p.drawText(QRectF(0, plot_.top() - line / 2, plot_.left() - 4, line), Qt::AlignRight, "1");
-  p.drawText(QRectF(0, plot_.bottom() - line / 2, plot_.left() - 4, line), Qt::AlignRight, "0");
-  p.drawText(QRectF(plot_.left(), row1 + line + 2, plot_.width(), line), Qt::AlignLeft,
-             status_);
-
-  p.setRenderHint(QPainter::Antialiasing);
-  p.save();
-  p.setClipRect(plot_.adjusted(-2, -2, 2, 2));
-  for (std::size_t i = 0; i < curves_.size(); ++i) {
-    const bool selected = static_cast<int>(i) == selected_;
-    p.setPen(QPen(colour_of(static_cast<int>(i)), selected ? 3.0 : 1.5));
-    p.drawPolyline(curves_[i]);
-  }
-  p.restore();
-  for (std::size_t i = 0; i < names_.size(); ++i) {
-    if (std::isnan(peaks_[i].x())) continue;
-    p.setPen(colour_of(static_cast<int>(i)));
-    const double width = names_[i].size().width();
-    const double left = std::clamp(peaks_[i].x() - width / 2, 0.0, this->width() - width);
-    p.drawStaticText(QPointF(left, peaks_[i].y() - line - 2.0), names_[i]);
-  }
-  p.setRenderHint(QPainter::Antialiasing, false);
-  for (const Handle& h : handles_) {
-    const QColor c = h.term >= 0 ? colour_of(h.term) : text;
-    const double size = h.term >= 0 && h.term == selected_ ? kHandleSize + 2.0 : kHandleSize;
-    p.setPen(c.darker(140));
-    p.setBrush(h.draggable ? QBrush(c) : Qt::NoBrush);
-    p.drawRect(QRectF(handlePoint(h) - QPointF(size / 2, size / 2), QSizeF(size, size)));
-  }
 }
 
 }  // namespace vireo::gsfuzzyview

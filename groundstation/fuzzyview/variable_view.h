@@ -96,7 +96,7 @@ class VariableView : public QWidget {
   int termAt(QPointF pos) const;    ///< the term whose curve is nearest, within a few pixels
   QPointF positionOf(HandleKind kind) const;
   QString formatValue(double value) const;
-  void refreshStatus();  ///< the line under the axis: the selected term's or the layout's numbers
+  void refreshStatus();    ///< the line under the axis: the selected term's or the layout's numbers
   void select(int index);  ///< from a click: emits termSelected when it changes
 
   fuzzy::Variable variable_;

@@ -85,7 +85,9 @@ struct Shown {
 
 // The press lands on the handle's pixel, rounded: up to half a pixel off, plus the rounding to
 // 4 significant digits.
-double expected_pixel_error(const Shown& s) { return s.pixel(); }
+double expected_pixel_error(const Shown& s) {
+  return s.pixel();
+}
 
 TEST(VariableView, DraggingATrianglePeakMovesBByThePixels) {
   Shown s(three_triangles());
@@ -236,14 +238,15 @@ TEST(VariableView, ClicksOnCurvesSelectTermsAndProgrammaticChangesDoNotEmit) {
   EXPECT_EQ(s.spy.finished, 0);
 }
 
-// The column of the cursor line has its red somewhere within a pixel of pixelOf(value).
+// The cursor line (in the palette's text colour) is within a pixel of pixelOf(value).
 bool cursor_drawn_at(VariableView& view, double value) {
   const QImage image = view.grab().toImage();
+  const QColor want = view.palette().color(QPalette::Text);
   const int y = static_cast<int>(view.plotRect().center().y());
   const int x0 = static_cast<int>(std::floor(view.pixelOf(value)));
   for (int x = x0 - 1; x <= x0 + 1; ++x) {
     const QColor c = image.pixelColor(x, y);
-    if (c.red() > 180 && c.green() < 60 && c.blue() < 60) return true;
+    if (c == want) return true;
   }
   return false;
 }
@@ -272,8 +275,8 @@ double median_render_us(VariableView& view, F before) {
     before(i);
     const auto t0 = std::chrono::steady_clock::now();
     view.render(&image);
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-                     .count());
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
   std::nth_element(us.begin(), us.begin() + 100, us.end());
   return us[100];
