@@ -187,6 +187,25 @@ TEST(VariableView, DraggingTheZeroPlateauOfThePanInputWidensTheFlatZero) {
   EXPECT_TRUE(fuzzy::validate_layout(l, "layout").empty());
 }
 
+TEST(VariableView, DraggingThePlateauOfThePanInputWidensTheFlatTops) {
+  const fuzzy::Variable input = pan().inputs.at(0);  // plateau 0
+  Shown s(input);
+  const std::vector<double> peaks = fuzzy::layout_peaks(*input.layout, input.min, input.max);
+  const double gap = peaks[4] - peaks[3];
+  // PS's top-left corner, at its peak while the plateau is 0; dragging it left widens the top.
+  const QPointF handle = s.view.plateauHandlePosition();
+  EXPECT_NEAR(handle.x(), s.view.pixelOf(peaks[4]), 1e-9);
+  s.drag(handle, -15);
+  EXPECT_NEAR(s.view.variable().layout->plateau, 15 * s.pixel() / gap, s.pixel() / gap + 0.0005);
+  EXPECT_EQ(s.view.variable().layout->zero_plateau, input.layout->zero_plateau);
+  s.drag(s.view.plateauHandlePosition(), -1000);
+  EXPECT_DOUBLE_EQ(s.view.variable().layout->plateau, 0.499);  // [0, 0.5)
+  EXPECT_TRUE(fuzzy::validate_layout(*s.view.variable().layout, "layout").empty());
+  s.drag(s.view.plateauHandlePosition(), 1000);
+  EXPECT_EQ(s.view.variable().layout->plateau, 0.0);
+  EXPECT_EQ(s.spy.finished, 3);
+}
+
 TEST(VariableView, DraggingAGaussianWidthChangesSigma) {
   fuzzy::Variable v = three_triangles();
   v.terms[1] = {"Z", Shape::gaussian, {0, 20}};
