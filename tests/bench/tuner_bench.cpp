@@ -18,6 +18,7 @@
 #include "fuzzy_io/formats.h"
 #include "fuzzyview/surface.h"
 #include "fuzzyview/surface_view.h"
+#include "fuzzyview/variable_view.h"
 
 namespace {
 
@@ -102,6 +103,38 @@ void BM_SurfaceViewTrailPaint(benchmark::State& state) {
   state.counters["trail_points"] = static_cast<double>(view.trailSize());
 }
 BENCHMARK(BM_SurfaceViewTrailPaint)->Unit(benchmark::kMicrosecond);
+
+// A variable view of the pan input (7 trapezoids, sector and plateau handles) rendered after a
+// cursor move (the live value: the cached layer and one line) and after a selection change
+// (everything repainted). Moved here from a timed unit test: speed is a benchmark's.
+void BM_VariableViewCursorPaint(benchmark::State& state) {
+  gsfuzzyview::VariableView view;
+  view.resize(480, 220);
+  view.setVariable(pan_definition().inputs.at(0));
+  view.setSelectedTerm(3);
+  QImage target(view.size(), QImage::Format_ARGB32_Premultiplied);
+  int i = 0;
+  for (auto _ : state) {
+    view.setCursor(++i % 400 * 0.5);
+    view.render(&target);
+    benchmark::DoNotOptimize(target.constBits());
+  }
+}
+BENCHMARK(BM_VariableViewCursorPaint)->Unit(benchmark::kMicrosecond);
+
+void BM_VariableViewFullPaint(benchmark::State& state) {
+  gsfuzzyview::VariableView view;
+  view.resize(480, 220);
+  view.setVariable(pan_definition().inputs.at(0));
+  QImage target(view.size(), QImage::Format_ARGB32_Premultiplied);
+  int i = 0;
+  for (auto _ : state) {
+    view.setSelectedTerm(++i % 2 ? 2 : 3);
+    view.render(&target);
+    benchmark::DoNotOptimize(target.constBits());
+  }
+}
+BENCHMARK(BM_VariableViewFullPaint)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
