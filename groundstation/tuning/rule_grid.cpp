@@ -109,6 +109,11 @@ RuleGrid::RuleGrid(QWidget* parent) : QTableWidget(parent) {
   connect(this, &QTableWidget::itemChanged, this, &RuleGrid::cellTextChanged);
 }
 
+RuleGrid::~RuleGrid() {
+  // An editor open while ~QTableWidget runs may still commit, to a RuleGrid whose table is gone.
+  disconnect(this, &QTableWidget::itemChanged, this, &RuleGrid::cellTextChanged);
+}
+
 void RuleGrid::setDefinition(const fuzzy::Definition& d) {
   const QSignalBlocker block(this);
   marked_.clear();

@@ -20,6 +20,7 @@ class RuleGrid : public QTableWidget {
 
  public:
   explicit RuleGrid(QWidget* parent = nullptr);
+  ~RuleGrid() override;
 
   /// Shows d.table: rows = the row input's terms (fuzzy::terms_of), columns = the column input's,
   /// each cell its output term; headers are the term names, the variable names in their

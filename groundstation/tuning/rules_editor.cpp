@@ -47,6 +47,12 @@ RulesEditor::RulesEditor(QWidget* parent) : QWidget(parent) {
   });
 }
 
+RulesEditor::~RulesEditor() {
+  // ~QWidget hides the text, whose focus out must not check() a RulesEditor whose members are gone.
+  edit_->removeEventFilter(this);
+  edit_->disconnect(this);
+}
+
 void RulesEditor::setRules(const std::vector<fuzzy::Rule>& rules) {
   QString text;
   for (const auto& r : rules) text += QString::fromStdString(fuzzy::format_rule(r)) + "\n";

@@ -23,6 +23,7 @@ class RulesEditor : public QWidget {
 
  public:
   explicit RulesEditor(QWidget* parent = nullptr);
+  ~RulesEditor() override;
 
   /// One fuzzy::format_rule() per line; clears the errors. No signal.
   void setRules(const std::vector<fuzzy::Rule>& rules);

@@ -189,6 +189,12 @@ TermFields::TermFields(QWidget* parent) : QWidget(parent) {
   refresh();
 }
 
+TermFields::~TermFields() {
+  // ~QWidget hides the fields, and the focused one would report editingFinished to a TermFields
+  // whose members are gone.
+  for (QWidget* child : findChildren<QWidget*>()) child->disconnect(this);
+}
+
 QDoubleSpinBox* TermFields::addDouble(QFormLayout* form, const QString& label, const char* name) {
   auto* spin = new QDoubleSpinBox(form->parentWidget() ? form->parentWidget() : this);
   spin->setObjectName(QString::fromLatin1(name));

@@ -31,6 +31,7 @@ class TermFields : public QWidget {
 
  public:
   explicit TermFields(QWidget* parent = nullptr);
+  ~TermFields() override;
 
   /// Shows `v` (an OutputVariable as its Variable part) with explicit term `selected_term`
   /// selected (clamped to the terms; ignored for a layout). No signal.

@@ -24,3 +24,10 @@ vireo_test(groundstation_fuzzyview_tests
   DEPS vireo::gsfuzzyview vireo::fuzzy_io Qt6::Test LABELS groundstation gui)
 target_compile_definitions(groundstation_fuzzyview_tests PRIVATE
   VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
+
+# The tuner's editing widgets, offscreen, on the shipped pan controller: the rule grid (cells,
+# delegate edits, heat, problems), the rules text and one variable's fields.
+vireo_test(groundstation_tuning_tests SOURCES qt_environment.cpp tuning_fields_test.cpp
+  DEPS vireo::gstuning vireo::fuzzy_io Qt6::Test LABELS groundstation gui)
+target_compile_definitions(groundstation_tuning_tests PRIVATE
+  VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
