@@ -27,7 +27,8 @@ target_compile_definitions(groundstation_fuzzyview_tests PRIVATE
 
 # The tuner's editing widgets, offscreen, on the shipped pan controller: the rule grid (cells,
 # delegate edits, heat, problems), the rules text and one variable's fields.
-vireo_test(groundstation_tuning_tests SOURCES qt_environment.cpp tuning_fields_test.cpp
+vireo_test(groundstation_tuning_tests
+  SOURCES qt_environment.cpp tuning_fields_test.cpp tuning_rules_test.cpp
   DEPS vireo::gstuning vireo::fuzzy_io Qt6::Test LABELS groundstation gui)
 target_compile_definitions(groundstation_tuning_tests PRIVATE
   VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
