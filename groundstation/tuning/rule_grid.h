@@ -6,6 +6,7 @@
 /// setDefinition() again. GUI thread only.
 #pragma once
 
+#include <QColor>
 #include <QTableWidget>
 
 #include <vector>

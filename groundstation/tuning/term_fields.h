@@ -57,8 +57,9 @@ class TermFields : public QWidget {
   QDoubleSpinBox* addDouble(QFormLayout* form, const QString& label, const char* name);
   QDoubleSpinBox* addFraction(const QString& label, const char* name);  ///< on the layout page
   QSpinBox* addInt(QFormLayout* form, const QString& label, const char* name);
-  /// Calls `apply` with a copy of the variable and the spin box's value when the value differs
-  /// from the field `field` points to (beyond the shown decimals), then commits.
+  /// Commits the spin box's value into the field `field(copy)` points to (none: not shown)
+  /// when it differs from it beyond the shown decimals, so an untouched field keeps its exact
+  /// value.
   template <class Field>
   void watch(QDoubleSpinBox* spin, Field field);
   void refresh();
