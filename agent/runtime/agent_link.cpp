@@ -206,7 +206,8 @@ std::string AgentLink::apply_one(const Command& c) {
       break;
     }
   }
-  ++commands_applied_;
+  // A query changes nothing: the count is of commands that acted.
+  if (c.kind != CommandKind::get_controller) ++commands_applied_;
   log_("applied command " + std::to_string(c.command_id) + " (" + to_string(c.kind) + ")");
   return {};
 }

@@ -32,6 +32,7 @@
 #include "recording/ground_recording.h"
 #include "stereo/stereo_panel.h"
 #include "tracking/tracking_panel.h"
+#include "tuning/tuner_panel.h"
 
 namespace vireo::gsapp {
 
@@ -85,6 +86,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   live_->view()->addOverlay(attitude_->makeSkylineOverlay());
   tracking_->attachTo(live_->view());
   tracking_->connectCommands(worker_);
+  tuner_->connectTo(worker_);
+  connect(tuner_, &gstuning::TunerPanel::eventLine, this, &MainWindow::log);
   connect(worker_, &gslink::LinkWorker::thumbnailReceived, live_->view(),
           &gslive::ThumbnailView::showThumbnail);
   connect(live_->controls(), &gslive::ThumbnailControls::requested, this,
@@ -131,7 +134,11 @@ void MainWindow::buildDocks() {
   vehicle_view_ = new VehicleView(this);
   vehicle_dock_ = new QDockWidget(tr("Vehicle"), this);
   vehicle_dock_->setObjectName(QStringLiteral("vehicleDock"));
-  vehicle_dock_->setWidget(vehicle_view_);
+  auto* vehicle_scroll = new QScrollArea(this);
+  vehicle_scroll->setWidget(vehicle_view_);
+  vehicle_scroll->setWidgetResizable(true);
+  vehicle_scroll->setFrameShape(QFrame::NoFrame);
+  vehicle_dock_->setWidget(vehicle_scroll);
   addDockWidget(Qt::LeftDockWidgetArea, vehicle_dock_);
   tabifyDockWidget(link_dock_, vehicle_dock_);
   link_dock_->raise();
@@ -139,7 +146,12 @@ void MainWindow::buildDocks() {
   charts_ = new gscharts::ChartsView(this);
   charts_dock_ = new QDockWidget(tr("Charts"), this);
   charts_dock_->setObjectName(QStringLiteral("chartsDock"));
-  charts_dock_->setWidget(charts_);
+  // In a scroll area like the panels tabbed with it, so that the tuner below can take the height.
+  auto* charts_scroll = new QScrollArea(this);
+  charts_scroll->setWidget(charts_);
+  charts_scroll->setWidgetResizable(true);
+  charts_scroll->setFrameShape(QFrame::NoFrame);
+  charts_dock_->setWidget(charts_scroll);
   addDockWidget(Qt::RightDockWidgetArea, charts_dock_);
 
   // The estimators' panels, tabbed with the charts: one is looked at at a time.
@@ -156,8 +168,30 @@ void MainWindow::buildDocks() {
   log_dock_->setObjectName(QStringLiteral("eventLogDock"));
   log_dock_->setWidget(event_log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
+  // The tuner wants width (variables beside the surface): tabbed with the event log, under the
+  // picture, raised when the operator tunes.
+  tuner_ = new gstuning::TunerPanel(this);
+  tuner_dock_ = new QDockWidget(tr("Tuner"), this);
+  tuner_dock_->setObjectName(QStringLiteral("tunerDock"));
+  auto* tuner_scroll = new QScrollArea(this);  // a laptop screen is smaller than the tuner
+  tuner_scroll->setWidget(tuner_);
+  tuner_scroll->setWidgetResizable(true);
+  tuner_scroll->setFrameShape(QFrame::NoFrame);
+  tuner_dock_->setWidget(tuner_scroll);
+  addDockWidget(Qt::BottomDockWidgetArea, tuner_dock_);
+  tabifyDockWidget(log_dock_, tuner_dock_);
+  log_dock_->raise();
   resizeDocks({log_dock_}, {200}, Qt::Vertical);
   resizeDocks({link_dock_, charts_dock_}, {400, 420}, Qt::Horizontal);
+}
+
+void MainWindow::makeRoomForTuner() {
+  // The tuner is for working in: the bottom area takes the whole width and half the height.
+  setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+  resizeDocks({tuner_dock_}, {height() / 2}, Qt::Vertical);
+  // Before the window is shown (--panel tuner) the layout has no size yet: again once it has.
+  QTimer::singleShot(0, this, [this] { resizeDocks({tuner_dock_}, {height() / 2}, Qt::Vertical); });
 }
 
 QDockWidget* MainWindow::addRightTab(const QString& title, const QString& name, QWidget* body) {
@@ -222,6 +256,12 @@ void MainWindow::buildMenus() {
   view->addAction(stereo_dock_->toggleViewAction());
   view->addAction(tracking_dock_->toggleViewAction());
   view->addAction(log_dock_->toggleViewAction());
+  QAction* tuner_action = tuner_dock_->toggleViewAction();
+  tuner_action->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+  connect(tuner_action, &QAction::triggered, this, [this](bool on) {
+    if (on) makeRoomForTuner();
+  });
+  view->addAction(tuner_action);
   view->addSeparator();
   view->addAction(tr("&Reset layout"), this, [this] { restoreState(default_state_); });
 
@@ -453,10 +493,12 @@ bool MainWindow::showPanel(const QString& name) {
                       : name == QLatin1String("attitude") ? attitude_dock_
                       : name == QLatin1String("stereo")   ? stereo_dock_
                       : name == QLatin1String("tracking") ? tracking_dock_
+                      : name == QLatin1String("tuner")    ? tuner_dock_
                                                           : nullptr;
   if (!dock) return false;
   dock->show();
   dock->raise();
+  if (dock == tuner_dock_) makeRoomForTuner();
   return true;
 }
 
@@ -481,8 +523,13 @@ void MainWindow::onSnapshot(const gslink::LinkSnapshot& s) {
 }
 
 void MainWindow::onCommandReport(const gslink::CommandReport& report) {
-  last_report_ = report;
   using Status = gslink::CommandReport::Status;
+  // The tuner's fetches of what runs are queries it makes by itself: only a failed one is news.
+  if (report.kind == protocol::CommandKind::get_controller &&
+      (report.status == Status::sent || report.status == Status::applied)) {
+    return;
+  }
+  last_report_ = report;
   // "> " for what we sent (or could not), "< " for what the agent answered.
   const bool outgoing = report.status == Status::sent || report.status == Status::not_sent;
   log((outgoing ? "> " : "< ") + gslink::describe(report));

@@ -40,6 +40,9 @@ class StereoPanel;
 namespace vireo::gstracking {
 class TrackingPanel;
 }
+namespace vireo::gstuning {
+class TunerPanel;
+}
 namespace vireo::gsrecording {
 class GroundRecording;
 }
@@ -78,7 +81,7 @@ class MainWindow : public QMainWindow {
   void openConnectionDialog(const QString& error = {});
   /// Sends CommandKind::set_health_rate; the request and, later, the agent's ack are logged.
   void requestHealthRate(double rate_hz);
-  /// Raises the right-hand panel `name` (charts, attitude, stereo, tracking); false if unknown.
+  /// Raises the panel `name` (charts, attitude, stereo, tracking, tuner); false if unknown.
   bool showPanel(const QString& name);
   /// Watches `camera`: sends set_thumbnails for it (the agent's width, quality and rate) as soon
   /// as an AgentHealth lists it and the agent streams another camera, once per connection.
@@ -94,6 +97,7 @@ class MainWindow : public QMainWindow {
   gsattitude::AttitudePanel* attitudePanel() const { return attitude_; }
   gsstereo::StereoPanel* stereoPanel() const { return stereo_; }
   gstracking::TrackingPanel* trackingPanel() const { return tracking_; }
+  gstuning::TunerPanel* tunerPanel() const { return tuner_; }
   gslink::LinkWorker* linkWorker() const { return worker_; }
   gsrecording::GroundRecording* recording() const { return recording_; }
   QLabel* recordingLabel() const { return recording_label_; }
@@ -108,6 +112,7 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   /// A dock on the right, tabbed with the charts.
   QDockWidget* addRightTab(const QString& title, const QString& name, QWidget* body);
+  void makeRoomForTuner();
   void clearLiveData();
   void buildMenus();
   void restoreLayout();
@@ -131,6 +136,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* stereo_dock_ = nullptr;
   gstracking::TrackingPanel* tracking_ = nullptr;
   QDockWidget* tracking_dock_ = nullptr;
+  gstuning::TunerPanel* tuner_ = nullptr;
+  QDockWidget* tuner_dock_ = nullptr;
   LinkPanel* link_panel_ = nullptr;
   EventLog* event_log_ = nullptr;
   QDockWidget* link_dock_ = nullptr;

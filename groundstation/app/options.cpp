@@ -18,7 +18,7 @@ OptionsOutcome parse_groundstation_options(int argc, const char* const* argv,
   app.add_option("--agent", o.agent, "the agent's UDP address, HOST:PORT (vireo-agent --listen)");
   app.add_option("--key", o.key_file, "pre-shared key file (64 hex characters, mode 0600)");
   app.add_option("--panel", o.panel, "the panel to show at start")
-      ->check(CLI::IsMember({"charts", "attitude", "stereo", "tracking"}));
+      ->check(CLI::IsMember({"charts", "attitude", "stereo", "tracking", "tuner"}));
   app.add_option("--camera", o.camera,
                  "the camera to watch (cam_omni, cam_left, cam_right, cam_track); asked for "
                  "once the agent lists it");

@@ -191,12 +191,11 @@ void LinkWorker::receive_controller_file(const protocol::Transfer& transfer,
   if (!file) {
     problem = QString::fromStdString(file.error());
   } else {
-    const QByteArray digest = QCryptographicHash::hash(
-        QByteArray::fromStdString(file->text), QCryptographicHash::Sha256);
+    const QByteArray digest =
+        QCryptographicHash::hash(QByteArray::fromStdString(file->text), QCryptographicHash::Sha256);
     if (!std::equal(digest.begin(), digest.end(), file->info.sha256.begin(),
-                    file->info.sha256.end(), [](char a, std::uint8_t b) {
-                      return static_cast<std::uint8_t>(a) == b;
-                    })) {
+                    file->info.sha256.end(),
+                    [](char a, std::uint8_t b) { return static_cast<std::uint8_t>(a) == b; })) {
       problem = QStringLiteral("controller_file: the SHA-256 of %1 v%2 does not match its file")
                     .arg(QString::fromStdString(file->info.slot))
                     .arg(file->info.version);

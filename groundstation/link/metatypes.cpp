@@ -15,6 +15,7 @@ void register_link_metatypes() {
   qRegisterMetaType<vireo::protocol::RecordingStatus>("vireo::protocol::RecordingStatus");
   qRegisterMetaType<vireo::protocol::ProbationStatus>("vireo::protocol::ProbationStatus");
   qRegisterMetaType<vireo::protocol::ControllerFile>("vireo::protocol::ControllerFile");
+  qRegisterMetaType<vireo::protocol::SetController>("vireo::protocol::SetController");
 }
 
 }  // namespace vireo::gslink

@@ -21,6 +21,7 @@ Q_DECLARE_METATYPE(vireo::protocol::StereoEstimate)
 Q_DECLARE_METATYPE(vireo::protocol::TrackingState)
 Q_DECLARE_METATYPE(vireo::protocol::ProbationStatus)
 Q_DECLARE_METATYPE(vireo::protocol::ControllerFile)
+Q_DECLARE_METATYPE(vireo::protocol::SetController)
 
 namespace vireo::gslink {
 

@@ -246,7 +246,8 @@ struct AgentHealth {
     v("cpu_load_pct", cpu_load_pct, "%", "agent process CPU over the last second; 100 = one core");
     v("rss_bytes", rss_bytes, "B", "agent resident memory");
     v("health_rate_hz", health_rate_hz, "Hz", "rate this message is sent at");
-    v("commands_applied", commands_applied, "", "commands applied since start");
+    v("commands_applied", commands_applied, "",
+      "commands applied since start (get_controller, a query, is not counted)");
     v("loops", bounded(loops, 16), "", "the agent's loops");
     v("link", link, "", "the agent's view of the link from the receiver of this message");
     v("source", bounded(source, 64), "",
@@ -691,9 +692,9 @@ struct StereoEstimate {
   bool operator==(const StereoEstimate&) const = default;
 };
 
-using Message = std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState,
-                             TrackingState, AttitudeEstimate, StereoEstimate, RecordingStatus,
-                             ProbationStatus>;
+using Message =
+    std::variant<Heartbeat, AgentHealth, Command, CommandAck, Chunk, VehicleState, TrackingState,
+                 AttitudeEstimate, StereoEstimate, RecordingStatus, ProbationStatus>;
 
 /// Enum values a decoder accepts; anything else is a malformed payload.
 constexpr bool is_known(Role r) {

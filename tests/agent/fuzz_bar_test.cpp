@@ -38,9 +38,11 @@ using namespace vireo::protocol;
 using namespace vireo::testing;
 using Bytes = std::vector<std::uint8_t>;
 // The first values this protocol version does not know (the blast must use unknown ones).
-constexpr int kFirstUnknownKind = static_cast<int>(CommandKind::set_heading_control) + 1;
+constexpr int kFirstUnknownKind = static_cast<int>(CommandKind::get_controller) + 1;
 constexpr std::uint8_t kFirstUnknownType =
-    static_cast<std::uint8_t>(MessageType::stereo_estimate) + 1;
+    static_cast<std::uint8_t>(MessageType::probation_status) + 1;
+static_assert(std::variant_size_v<vireo::protocol::Message> == 11,
+              "a new message type: kFirstUnknownType moves past it");
 
 constexpr int kForeignDatagrams = 100'000;  // from the blaster's socket
 constexpr int kFromGroundStation = 5'000;   // replays and garbage from the ground station's socket

@@ -69,8 +69,7 @@ class Probation : public LiveAgent {
         0, [](const auto& h) { return !h.cameras.empty(); }, 10s));
   }
   std::optional<protocol::CommandOutcome> set_controller(const std::string& slot,
-                                                         const std::string& json,
-                                                         float probation_s,
+                                                         const std::string& json, float probation_s,
                                                          float max_error_rms_px = 120) {
     const auto id = gs_->send_transfer(ContentKind::controller_json,
                                        std::vector<std::uint8_t>(json.begin(), json.end()));
@@ -105,11 +104,11 @@ class Probation : public LiveAgent {
   // Selects the mark at the centre of the tracking camera and waits until it is tracked.
   void select_mark() {
     ASSERT_TRUE(gs_->wait_tracking_state([](const auto&) { return true; }, 5s));
-    ASSERT_EQ(gs_->command(CommandKind::set_thumbnails,
-                           protocol::encode_struct(protocol::SetThumbnails{"cam_track", 320, 70, 10}),
-                           3s)
-                  ->status,
-              Status::applied);
+    ASSERT_EQ(
+        gs_->command(CommandKind::set_thumbnails,
+                     protocol::encode_struct(protocol::SetThumbnails{"cam_track", 320, 70, 10}), 3s)
+            ->status,
+        Status::applied);
     std::optional<protocol::Thumbnail> seen;
     for (int k = 0; k < 250 && !seen; ++k) {
       std::this_thread::sleep_for(20ms);
@@ -174,7 +173,8 @@ TEST_F(Probation, OutOfRangeLimitsAreRefusedAndNothingChanges) {
   EXPECT_EQ(r->reason, "set_controller: probation_s 601.000000 outside 0..600");
   r = set_controller("pan", v2, 5, -1);
   EXPECT_EQ(r->reason, "set_controller: max_error_rms_px -1.000000 is not >= 0");
-  auto h = gs_->wait_health(link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
+  auto h = gs_->wait_health(
+      link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
   ASSERT_TRUE(h.has_value());
   EXPECT_EQ(running(*h, "pan"), 1u);
 }
@@ -194,7 +194,8 @@ TEST_F(Probation, AGoodChangeIsKeptAndASignFlipIsRolledBackWithinItsWindow) {
   EXPECT_GT(kept->samples, 60u);  // ~3 s of 30 Hz tracking judged
   EXPECT_LT(kept->error_rms_px, 120);
   EXPECT_EQ(kept->reason.rfind("kept after 3.0 s, error RMS ", 0), 0u) << kept->reason;
-  auto h = gs_->wait_health(link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
+  auto h = gs_->wait_health(
+      link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
   EXPECT_EQ(running(*h, "pan"), 2u);
   const std::uint64_t after_keep = gs_->tracking_states().back().frame_sequence;
   ASSERT_TRUE(gs_->wait_tracking_state(
@@ -211,18 +212,18 @@ TEST_F(Probation, AGoodChangeIsKeptAndASignFlipIsRolledBackWithinItsWindow) {
   EXPECT_EQ(verdict->state, 3) << verdict->reason;  // rolled back
   EXPECT_EQ(verdict->fallback_version, 2u);
   EXPECT_LT(decided_s, 10.0);
-  EXPECT_TRUE(agent_->wait_for_stderr("controller pan: version 3 rolled back to 2 on probation: ",
-                                      1s))
+  EXPECT_TRUE(
+      agent_->wait_for_stderr("controller pan: version 3 rolled back to 2 on probation: ", 1s))
       << agent_->stderr_text();
-  h = gs_->wait_health(link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
+  h = gs_->wait_health(
+      link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
   EXPECT_EQ(running(*h, "pan"), 2u);
   // The target is kept or re-acquired: tracked again within 5 s of the rollback.
   const std::uint64_t at_rollback = gs_->tracking_states().back().frame_sequence;
   EXPECT_TRUE(gs_->wait_tracking_state(
       [&](const auto& s) { return s.state == 1 && s.frame_sequence > at_rollback + 5; }, 5s))
       << "rolled back: " << verdict->reason;
-  std::printf("sign flip rolled back %.2f s after apply: %s\n", decided_s,
-              verdict->reason.c_str());
+  std::printf("sign flip rolled back %.2f s after apply: %s\n", decided_s, verdict->reason.c_str());
 }
 
 TEST_F(Probation, AGroundStationFallingSilentRollsBack) {

@@ -48,10 +48,12 @@ target_link_libraries(vireo-bench-flight-log PRIVATE vireo_options vireo::runtim
                                                      benchmark::benchmark)
 
 # The fuzzy tuner: a controller's surface within 20 ms of an edit (compile included), and the
-# surface view's paints. Needs the ground station's Qt libraries.
+# surface view's paints; the whole page under a drag with live cursors (tuner_page_bench.cpp). Needs the ground station's Qt libraries.
 if(TARGET vireo::gsfuzzyview)
-  add_executable(vireo-bench-tuner tuner_bench.cpp)
-  target_link_libraries(vireo-bench-tuner PRIVATE vireo_options vireo::gsfuzzyview vireo::fuzzy_io
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  add_executable(vireo-bench-tuner tuner_bench.cpp tuner_page_bench.cpp)
+  target_link_libraries(vireo-bench-tuner PRIVATE vireo_options vireo::gstuning vireo::fuzzy_io
+                                                  Qt6::Test
                                                   benchmark::benchmark)
   target_compile_definitions(vireo-bench-tuner PRIVATE
     VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
