@@ -156,7 +156,9 @@ void SurfaceView::paintEvent(QPaintEvent*) {
   p.save();
   p.translate(2, plot.center().y());
   p.rotate(-90);
-  p.drawText(QRectF(-plot.height() / 2, 0, plot.height(), fm.height()), Qt::AlignCenter, y_label_);
+  // Elided: a long name on a short plot would be cut at both ends.
+  p.drawText(QRectF(-plot.height() / 2, 0, plot.height(), fm.height()), Qt::AlignCenter,
+             fm.elidedText(y_label_, Qt::ElideMiddle, static_cast<int>(plot.height())));
   p.restore();
 
   // Colour bar: the map is linear between blue, white and red, so a three-stop gradient is it.
@@ -174,7 +176,8 @@ void SurfaceView::paintEvent(QPaintEvent*) {
   p.save();
   p.translate(width() - fm.height() - 2, plot.center().y());
   p.rotate(90);
-  p.drawText(QRectF(-plot.height() / 2, 0, plot.height(), fm.height()), Qt::AlignCenter, z_label_);
+  p.drawText(QRectF(-plot.height() / 2, 0, plot.height(), fm.height()), Qt::AlignCenter,
+             fm.elidedText(z_label_, Qt::ElideMiddle, static_cast<int>(plot.height())));
   p.restore();
 
   p.setRenderHint(QPainter::Antialiasing);

@@ -4,6 +4,7 @@
 
 #include "flightlog/stream_reader.h"
 #include "flightlog/walk.h"
+#include "logread/chunk_prefetch.h"
 
 namespace vireo::logread {
 
@@ -88,10 +89,15 @@ std::vector<std::string> Log::for_each_message(std::uint16_t channel_id,
     }
     return problems;
   }
+  // The chunk index lists the channels the chunk holds: others are not decompressed.
+  std::vector<const flightlog::ChunkIndex*> chunks;
   for (const flightlog::ChunkIndex& index : summary_.chunk_indexes) {
-    // The chunk index lists the channels the chunk holds: others are not decompressed.
-    if (!index.message_index_offsets.contains(channel_id)) continue;
-    auto records = flightlog::read_chunk_at(bytes_, index);
+    if (index.message_index_offsets.contains(channel_id)) chunks.push_back(&index);
+  }
+  ChunkPrefetch prefetch(bytes_, chunks);
+  for (const flightlog::ChunkIndex* at : chunks) {
+    const flightlog::ChunkIndex& index = *at;
+    auto records = *prefetch.next();
     if (!records) {
       problems.push_back(name_ + ": " + records.error().message);
       continue;

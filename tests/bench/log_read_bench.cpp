@@ -334,12 +334,15 @@ void ExportVehicleState(benchmark::State& st, const HourLog& (*which)()) {
 }
 BENCHMARK_CAPTURE(ExportVehicleState, recorder_log, hour_log)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()  // export decompresses on a second thread: the rate is wall time
     ->Iterations(3);
 BENCHMARK_CAPTURE(ExportVehicleState, thumbnails_in_own_chunks, thumbnail_chunks_log)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()  // export decompresses on a second thread: the rate is wall time
     ->Iterations(3);
 BENCHMARK_CAPTURE(ExportVehicleState, each_channel_in_own_chunks, channel_chunks_log)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()  // export decompresses on a second thread: the rate is wall time
     ->Iterations(3);
 
 // Where export's time goes (1): every chunk decompressed, nothing else.
