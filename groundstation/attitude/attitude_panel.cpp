@@ -5,6 +5,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
+#include <QShowEvent>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -82,7 +83,7 @@ AttitudePanel::AttitudePanel(QWidget* parent)
   layout->addWidget(validity_);
   showTable();
 
-  connect(timer_, &QTimer::timeout, this, &AttitudePanel::flush);
+  connect(timer_, &QTimer::timeout, this, &AttitudePanel::tick);
   timer_->start(kFlushMs);
 }
 
@@ -201,6 +202,23 @@ void AttitudePanel::flush() {
   showTable();
 }
 
+void AttitudePanel::tick() {
+  if (isVisible()) {
+    flush();
+    return;
+  }
+  if (!clock_.started()) return;
+  placePendingYaw();
+  const double t_end = clock_.newestSeconds();
+  for (auto& c : charts_) c->trim(t_end, window_s_);
+  while (!marks_.empty() && marks_.front().t_s < t_end - window_s_) marks_.pop_front();
+}
+
+void AttitudePanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  flush();
+}
+
 void AttitudePanel::showTable() {
   for (int a = 0; a < kAxes; ++a) {
     const AxisErrors& e = table_.axes[a];
@@ -224,8 +242,10 @@ void AttitudePanel::showTable() {
                 .arg(table_.last_reason);
   }
   validity_->setText(text);
-  validity_->setStyleSheet(table_.last_frame_valid ? QString()
-                                                   : QStringLiteral("color: rgb(200, 30, 30)"));
+  const QString sheet =
+      table_.last_frame_valid ? QString() : QStringLiteral("color: rgb(200, 30, 30)");
+  // setStyleSheet() repolishes even for the same sheet.
+  if (validity_->styleSheet() != sheet) validity_->setStyleSheet(sheet);
 }
 
 void AttitudePanel::clear() {

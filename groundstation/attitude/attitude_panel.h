@@ -13,8 +13,9 @@
 /// yaw error at that moment).
 ///
 /// Points go into plain buffers at the message rate and to Qt Charts (and the table) every
-/// kFlushMs. makeSkylineOverlay() gives ThumbnailView the overlay that draws the skyline of the
-/// frame on screen from the same stream of estimates. GUI thread only.
+/// kFlushMs while the panel is visible; hidden, the timer only trims the buffers, and showing the
+/// panel flushes at once. makeSkylineOverlay() gives ThumbnailView the overlay that draws the
+/// skyline of the frame on screen from the same stream of estimates. GUI thread only.
 #pragma once
 
 #include <QString>
@@ -65,7 +66,7 @@ class AttitudePanel : public QWidget {
   /// counted for the table either way, and kept for the skyline overlay.
   void addEstimate(const protocol::AttitudeEstimate& estimate);
   /// Hands buffered points to the charts and recomputes the table now (the timer does it every
-  /// kFlushMs).
+  /// kFlushMs while the panel is visible, and showing the panel does it).
   void flush();
   /// Forgets every point, the yaw offset, the table, the overlay's estimates and the time origin
   /// (new connection).
@@ -94,7 +95,12 @@ class AttitudePanel : public QWidget {
   /// may outlive the panel; it then keeps the last estimates).
   std::unique_ptr<gslive::FrameOverlay> makeSkylineOverlay() const;
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
+  /// The timer: flush() when visible, else only the buffers' upkeep (pending yaw, window trim).
+  void tick();
   void acceptStamp(std::int64_t stamp_ns);
   void placePendingYaw();
   void setYawOffset(double offset_deg, bool from_onboard);

@@ -1,6 +1,7 @@
 #include "charts/charts_view.h"
 
 #include <QChartView>
+#include <QShowEvent>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -24,7 +25,7 @@ ChartsView::ChartsView(QWidget* parent) : QWidget(parent), timer_(new QTimer(thi
   charts_[2] = std::make_unique<TimeChart>(tr("Yaw (deg)"), true, 10.0, this);
   charts_[3] = std::make_unique<TimeChart>(tr("Altitude (m)"), false, 1.0, this);
   for (auto& c : charts_) layout->addWidget(c->view(), 1);
-  connect(timer_, &QTimer::timeout, this, &ChartsView::flush);
+  connect(timer_, &QTimer::timeout, this, &ChartsView::tick);
   timer_->start(kFlushMs);
 }
 
@@ -70,6 +71,21 @@ void ChartsView::flush() {
   if (!clock_.started()) return;
   const double t_end = clock_.newestSeconds();
   for (auto& c : charts_) c->flush(t_end, window_s_);
+}
+
+void ChartsView::tick() {
+  if (isVisible()) {
+    flush();
+    return;
+  }
+  if (!clock_.started()) return;
+  const double t_end = clock_.newestSeconds();
+  for (auto& c : charts_) c->trim(t_end, window_s_);
+}
+
+void ChartsView::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  flush();
 }
 
 void ChartsView::clear() {

@@ -5,8 +5,10 @@
 /// addSample() under their own source name and become one more line in the same charts.
 ///
 /// Points are appended at the message rate (VehicleState, 20 Hz) into plain buffers and given to
-/// Qt Charts in batches every kFlushMs, so drawing cost does not grow with the message rate.
-/// GUI thread only.
+/// Qt Charts in batches every kFlushMs, so drawing cost does not grow with the message rate. While
+/// the view is hidden (a tab behind another, a closed dock) the timer only trims the buffers; Qt
+/// Charts gets them when the view is shown, so a hidden view costs next to nothing and a shown
+/// one is at once up to date. GUI thread only.
 #pragma once
 
 #include <QString>
@@ -40,7 +42,8 @@ class ChartsView : public QWidget {
   void addVehicleState(const protocol::VehicleState& state);
   /// Adds one value of `quantity` (degrees or metres) from `source` at source time `stamp_ns`.
   void addSample(Quantity quantity, const QString& source, std::int64_t stamp_ns, double value);
-  /// Hands the buffered points to the charts now (the timer does it every kFlushMs).
+  /// Hands the buffered points to the charts now (the timer does it every kFlushMs while the
+  /// view is visible, and showing the view does it).
   void flush();
   /// Forgets every point and the time origin (new connection).
   void clear();
@@ -53,8 +56,13 @@ class ChartsView : public QWidget {
   /// States received since the last clear.
   std::uint64_t statesReceived() const { return states_; }
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
   bool acceptStamp(std::int64_t stamp_ns);
+  /// The timer: flush() when visible, else only trim the buffers to the window.
+  void tick();
 
   std::array<std::unique_ptr<TimeChart>, kQuantities> charts_;
   QTimer* timer_ = nullptr;

@@ -13,6 +13,11 @@
 
 namespace vireo::gscharts {
 
+namespace {
+/// The y axis's tick count before nice_range() rounds it.
+constexpr int kYTicks = 5;
+}  // namespace
+
 SeriesStyle series_style(const QString& source) {
   if (source == QLatin1String("onboard")) return {QColor(31, 119, 180), Qt::SolidLine, 1.5};
   if (source == QLatin1String("truth")) return {QColor(20, 20, 20), Qt::DashLine, 1.5};
@@ -25,6 +30,26 @@ SeriesStyle series_style(const QString& source) {
                                     QColor(148, 103, 189), QColor(23, 190, 207)};
   const auto h = static_cast<std::size_t>(qHash(source));
   return {kPalette[h % std::size(kPalette)], Qt::SolidLine, 1.5};
+}
+
+NiceRange nice_range(double min, double max, int ticks) {
+  // Qt Charts' AbstractDomain::looseNiceNumbers() and niceNumber(): steps of 1, 2 or 5 x 10^n.
+  const auto nice_number = [](double x, bool ceiling) {
+    const double z = std::pow(10.0, std::floor(std::log10(x)));
+    const double q = x / z;
+    double n;
+    if (ceiling) {
+      n = q <= 1.0 ? 1 : q <= 2.0 ? 2 : q <= 5.0 ? 5 : 10;
+    } else {
+      n = q < 1.5 ? 1 : q < 3.0 ? 2 : q < 7.0 ? 5 : 10;
+    }
+    return n * z;
+  };
+  const double range = nice_number(max - min, true);
+  const double step = nice_number(range / (ticks - 1), false);
+  const double lo = std::floor(min / step);
+  const double hi = std::ceil(max / step);
+  return {lo * step, hi * step, static_cast<int>(hi - lo) + 1};
 }
 
 TimeChart::TimeChart(const QString& title, bool angle, double min_span, QWidget* parent)
@@ -46,7 +71,7 @@ TimeChart::TimeChart(const QString& title, bool angle, double min_span, QWidget*
   axis_x_->setTickInterval(10);
   axis_y_ = new QValueAxis(chart_);
   axis_y_->setLabelFormat(QStringLiteral("%.4g"));
-  axis_y_->setTickCount(5);
+  axis_y_->setTickCount(kYTicks);
   chart_->addAxis(axis_x_, Qt::AlignBottom);
   chart_->addAxis(axis_y_, Qt::AlignLeft);
   axis_x_->setRange(-60, 0);
@@ -110,9 +135,18 @@ void TimeChart::recentreAngles() {
 }
 
 void TimeChart::flush(double t_end_s, double window_s) {
+  trim(t_end_s, window_s);
+  present(t_end_s, window_s);
+}
+
+void TimeChart::trim(double t_end_s, double window_s) {
   const double t_start = t_end_s - window_s;
   for (auto& [name, l] : lines_) l->points.trimBefore(t_start);
   if (angle_) recentreAngles();
+}
+
+void TimeChart::present(double t_end_s, double window_s) {
+  const double t_start = t_end_s - window_s;
   double lo = INFINITY, hi = -INFINITY;
   for (auto& [name, l] : lines_) {
     if (auto r = l->points.valueRange()) {
@@ -123,12 +157,21 @@ void TimeChart::flush(double t_end_s, double window_s) {
     l->series->replace(l->points.points());
     l->points.markClean();
   }
+  // QValueAxis::setRange() is a no-op for an unchanged range; every real change re-lays out the
+  // axis labels and re-maps every line, so each axis is set at most once per flush.
   axis_x_->setRange(t_start, t_end_s);
   if (!std::isfinite(lo)) return;
   const double mid = (lo + hi) / 2;
   const double span = std::max(min_span_, (hi - lo) * 1.15);
-  axis_y_->setRange(mid - span / 2, mid + span / 2);
-  axis_y_->applyNiceNumbers();  // round limits and ticks: 5, 10, 25 rather than 14.2, 28.4
+  // Round limits and ticks (5, 10, 25 rather than 14.2, 28.4), computed as
+  // QValueAxis::applyNiceNumbers() does but applied once: the raw range then the nice one would
+  // re-lay out the axis twice every flush even when the nice range stays the same.
+  // From the same kYTicks every time, not the axis's current count (applyNiceNumbers() starts
+  // from the count its last call left): the axis is a function of the points alone, so a chart
+  // shown late gets the same axis as one shown all along.
+  const NiceRange nice = nice_range(mid - span / 2, mid + span / 2, kYTicks);
+  axis_y_->setRange(nice.min, nice.max);
+  axis_y_->setTickCount(nice.ticks);
 }
 
 void TimeChart::clear() {

@@ -31,6 +31,15 @@ struct SeriesStyle {
 /// other source: solid, a colour of its own (the same colour for the same source in every chart).
 SeriesStyle series_style(const QString& source);
 
+/// An axis range widened to round limits, and its tick count, as QValueAxis::applyNiceNumbers()
+/// makes it from (min, max) and the axis's current tick count.
+struct NiceRange {
+  double min = 0;
+  double max = 0;
+  int ticks = 0;
+};
+NiceRange nice_range(double min, double max, int ticks);
+
 class TimeChart {
  public:
   /// `angle`: values are degrees and unwrapped (no jumps across +-180); `min_span` is the
@@ -42,9 +51,14 @@ class TimeChart {
 
   QChartView* view() const { return view_; }
   void addPoint(const QString& source, double t_s, double value);
-  /// Trims every line to [t_end_s - window_s, t_end_s], hands changed lines to Qt Charts with
-  /// one QXYSeries::replace() each, and sets the axes.
+  /// trim(), then present(): what a visible chart does every flush period.
   void flush(double t_end_s, double window_s);
+  /// Drops the points before t_end_s - window_s and recentres angle lines: the buffers only, no
+  /// Qt Charts work, so a hidden chart stays bounded and identical to a shown one.
+  void trim(double t_end_s, double window_s);
+  /// Hands changed lines to Qt Charts with one QXYSeries::replace() each and sets the axes to
+  /// [t_end_s - window_s, t_end_s] and the lines' nice value range (each axis only if it moved).
+  void present(double t_end_s, double window_s);
   void clear();
 
   /// nullptr for a source that has not given a point.

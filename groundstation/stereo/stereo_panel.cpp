@@ -1,6 +1,7 @@
 #include "stereo/stereo_panel.h"
 
 #include <QChartView>
+#include <QShowEvent>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -49,7 +50,7 @@ StereoPanel::StereoPanel(QWidget* parent)
          "-down (flat ground at down = 0)."));
   for (auto& c : charts_) layout->addWidget(c->view(), 1);
   layout->addWidget(error_table_, 0);
-  connect(timer_, &QTimer::timeout, this, &StereoPanel::flush);
+  connect(timer_, &QTimer::timeout, this, &StereoPanel::tick);
   timer_->start(kFlushMs);
 }
 
@@ -179,6 +180,22 @@ void StereoPanel::flush() {
   for (auto& c : charts_) c->flush(t_end, window_s_);
   updateTable(t_end - window_s_);
   error_table_->setNumbers(table_);
+}
+
+void StereoPanel::tick() {
+  if (isVisible()) {
+    flush();
+    return;
+  }
+  if (!clock_.started()) return;
+  const double t_end = clock_.newestSeconds();
+  for (auto& c : charts_) c->trim(t_end, window_s_);
+  while (!frames_.empty() && frames_.front().t_s < t_end - window_s_) frames_.pop_front();
+}
+
+void StereoPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  flush();
 }
 
 void StereoPanel::updateTable(double t_min_s) {

@@ -13,7 +13,8 @@
 ///
 /// Frames with valid = 0 are counted (valid %, last reason) but not plotted; x, y and yaw are
 /// plotted only when the frame's motion was updated (motion_valid). Points are buffered at the
-/// message rate and handed to Qt Charts, and the table recomputed, every kFlushMs.
+/// message rate and handed to Qt Charts, and the table recomputed, every kFlushMs while the panel
+/// is visible; hidden, the timer only trims the buffers, and showing the panel flushes at once.
 /// GUI thread only.
 #pragma once
 
@@ -59,7 +60,7 @@ class StereoPanel : public QWidget {
   /// One stereo frame: counted; height plotted when valid, x, y, yaw when also motion_valid.
   void addEstimate(const protocol::StereoEstimate& estimate);
   /// Hands the buffered points to the charts and recomputes the table now (the timer does it
-  /// every kFlushMs).
+  /// every kFlushMs while the panel is visible, and showing the panel does it).
   void flush();
   /// Forgets every point, the start and the time origin (new connection).
   void clear();
@@ -80,6 +81,9 @@ class StereoPanel : public QWidget {
   std::uint64_t estimatesReceived() const { return estimates_; }
   std::uint64_t statesReceived() const { return states_; }
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
   struct StateRecord {
     std::int64_t stamp_ns = 0;
@@ -94,6 +98,8 @@ class StereoPanel : public QWidget {
     LevelPose stereo;
   };
 
+  /// The timer: flush() when visible, else only trim the buffers to the window.
+  void tick();
   void acceptStamp(std::int64_t stamp_ns);
   void tryStart();
   void plotReferences(const StateRecord& state);

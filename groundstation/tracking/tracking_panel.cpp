@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QShowEvent>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -39,7 +40,8 @@ TrackingPanel::TrackingPanel(QWidget* parent)
   layout->setContentsMargins(4, 4, 4, 4);
   layout->setSpacing(4);
 
-  status_ = new QLabel(tr("no tracking state yet"), this);
+  status_text_ = tr("no tracking state yet");
+  status_ = new QLabel(status_text_, this);
   status_->setObjectName(QStringLiteral("trackingStatus"));
   status_->setWordWrap(true);
   QFont bold = status_->font();
@@ -77,7 +79,7 @@ TrackingPanel::TrackingPanel(QWidget* parent)
 
   connect(release_, &QPushButton::clicked, this, &TrackingPanel::releaseRequested);
   connect(heading_, &QPushButton::clicked, this, &TrackingPanel::onHeadingClicked);
-  connect(timer_, &QTimer::timeout, this, &TrackingPanel::flush);
+  connect(timer_, &QTimer::timeout, this, &TrackingPanel::tick);
   timer_->start(kFlushMs);
 }
 
@@ -98,18 +100,14 @@ void TrackingPanel::addTrackingState(const protocol::TrackingState& s) {
   ring_->push(s);
 
   const auto state = static_cast<TrackerState>(s.state);
-  QString text = QStringLiteral("%1 | %2 features | match %3")
+  status_text_ = QStringLiteral("%1 | %2 features | match %3")
                      .arg(tracker_state_name(s.state))
                      .arg(s.features)
                      .arg(s.match_score, 0, 'f', 2);
-  if (!s.reason.empty()) text += QStringLiteral(" | ") + QString::fromStdString(s.reason);
-  if (s.heading_engaged) text += QStringLiteral(" | heading engaged");
-  status_->setText(text);
-  QPalette palette = status_->palette();
-  palette.setColor(QPalette::WindowText, state == TrackerState::idle
-                                             ? this->palette().color(QPalette::WindowText)
-                                             : tracker_state_colour(s.state).darker(130));
-  status_->setPalette(palette);
+  if (!s.reason.empty()) status_text_ += QStringLiteral(" | ") + QString::fromStdString(s.reason);
+  if (s.heading_engaged) status_text_ += QStringLiteral(" | heading engaged");
+  status_state_ = s.state;
+  if (isVisible()) showStatus();
   release_->setEnabled(state != TrackerState::idle);
   showHeading(s.heading_enabled != 0);
 
@@ -145,6 +143,32 @@ void TrackingPanel::onHeadingClicked(bool checked) {
   emit headingControlRequested(checked);
 }
 
+void TrackingPanel::showStatus() {
+  status_->setText(status_text_);
+  QPalette palette = status_->palette();
+  palette.setColor(QPalette::WindowText,
+                   !status_state_ || static_cast<TrackerState>(*status_state_) == TrackerState::idle
+                       ? this->palette().color(QPalette::WindowText)
+                       : tracker_state_colour(*status_state_).darker(130));
+  status_->setPalette(palette);
+}
+
+void TrackingPanel::tick() {
+  if (isVisible()) {
+    flush();
+    return;
+  }
+  if (!clock_.started()) return;
+  const double t_end = clock_.newestSeconds();
+  for (auto& c : charts_) c->trim(t_end, window_s_);
+}
+
+void TrackingPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  showStatus();
+  flush();
+}
+
 void TrackingPanel::flush() {
   if (!clock_.started()) return;
   const double t_end = clock_.newestSeconds();
@@ -157,7 +181,9 @@ void TrackingPanel::clear() {
   clock_.reset();
   received_ = 0;
   heading_pending_.reset();
-  status_->setText(tr("no tracking state yet"));
+  status_text_ = tr("no tracking state yet");
+  status_state_.reset();
+  status_->setText(status_text_);
   status_->setPalette(palette());
   release_->setEnabled(false);
 }
@@ -201,7 +227,7 @@ void TrackingPanel::onRefused(const QString& reason) {
 }
 
 QString TrackingPanel::statusText() const {
-  return status_->text();
+  return status_text_;
 }
 
 QString TrackingPanel::selectionText() const {

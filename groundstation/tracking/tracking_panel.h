@@ -8,7 +8,9 @@
 ///
 /// attachTo() puts a TemplateSelector and a TrackingOverlay on the live picture; their requests
 /// come out of this panel's signals, and connectCommands() turns them into LinkWorker commands.
-/// Points are buffered at the message rate (30 Hz) and handed to Qt Charts every kFlushMs.
+/// Points are buffered at the message rate (30 Hz) and handed to Qt Charts every kFlushMs while the
+/// panel is visible; hidden, the timer only trims the buffers and the status line waits, and
+/// showing the panel brings both up to date at once.
 /// GUI thread only.
 #pragma once
 
@@ -67,7 +69,8 @@ class TrackingPanel : public QWidget {
   void addTrackingState(const protocol::TrackingState& state);
   /// Forgets the states, the charts and the time origin (new connection).
   void clear();
-  /// Hands the buffered points to the charts now (the timer does it every kFlushMs).
+  /// Hands the buffered points to the charts now (the timer does it every kFlushMs while the
+  /// panel is visible, and showing the panel does it).
   void flush();
   /// Installs a TemplateSelector and a TrackingOverlay on `view` (once per view). The selector's
   /// selections and right-click releases come out as selectRequested / releaseRequested.
@@ -77,6 +80,7 @@ class TrackingPanel : public QWidget {
   void connectCommands(gslink::LinkWorker* worker);
 
   // For tests and the window:
+  /// The status line of the newest state (the label shows it whenever the panel is visible).
   QString statusText() const;
   /// What became of the operator's last drag ("requested: 301,220 36x36 px on cam_track frame 812",
   /// or the reason nothing was sent).
@@ -97,13 +101,23 @@ class TrackingPanel : public QWidget {
   void releaseRequested();
   void headingControlRequested(bool enabled);
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
+  /// The timer: flush() when visible, else only trim the buffers to the window.
+  void tick();
+  /// Puts status_text_ and its colour on the status label (a label's text change re-lays out the
+  /// panel, so a hidden panel's waits for showEvent).
+  void showStatus();
   void onSelected(const protocol::SelectTemplate& s);
   void onRefused(const QString& reason);
   void onHeadingClicked(bool checked);
   void showHeading(bool enabled);
 
   QLabel* status_ = nullptr;
+  QString status_text_;
+  std::optional<std::uint8_t> status_state_;  ///< the tracker state status_text_ is of
   QLabel* selection_ = nullptr;
   QPushButton* release_ = nullptr;
   QPushButton* heading_ = nullptr;

@@ -10,6 +10,7 @@ vireo_test(groundstation_tests
           main_window_test.cpp frame_mapping_test.cpp charts_test.cpp thumbnail_frame_test.cpp
           live_view_test.cpp real_agent_live_test.cpp error_stats_test.cpp chart_clock_test.cpp
           attitude_panel_test.cpp stereo_panel_test.cpp tracking_panel_test.cpp recording_test.cpp
+          panel_visibility_test.cpp
   DEPS vireo::gsapp vireo::flightlog vireo::logjson vireo_test_support Qt6::Test
   LABELS groundstation gui)
 target_compile_definitions(groundstation_tests PRIVATE
