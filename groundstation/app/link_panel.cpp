@@ -169,10 +169,13 @@ LinkPanel::Column LinkPanel::makeColumn(QGridLayout* grid, int column) {
 void LinkPanel::setBanner(const StateView& view) {
   view_ = view;
   banner_->setText(view.text);
-  banner_->setStyleSheet(
-      QStringLiteral("QLabel#linkStateBanner { background-color: %1; color: %2; font-weight: bold;"
-                     " padding: 6px 10px; border-radius: 4px; }")
-          .arg(view.background.name(), view.foreground.name()));
+  const QString sheet =
+      QStringLiteral(
+          "QLabel#linkStateBanner { background-color: %1; color: %2; font-weight: bold;"
+          " padding: 6px 10px; border-radius: 4px; }")
+          .arg(view.background.name(), view.foreground.name());
+  // setStyleSheet() repolishes the label even for the same sheet; snapshots come at 5 Hz.
+  if (banner_->styleSheet() != sheet) banner_->setStyleSheet(sheet);
 }
 
 void LinkPanel::showCounters(const Column& c, const protocol::LinkCounters& k,

@@ -23,11 +23,18 @@ QLabel* big_value(QWidget* parent) {
   return l;
 }
 
-QTableWidgetItem* cell(const QString& text, bool number) {
+/// Sets the text of the cell at (row, column), creating it the first time. Reusing the item keeps
+/// an unchanged value free (QTableWidgetItem::setData ignores an equal value); a new item every
+/// health message re-laid out the table 10 times a second.
+void set_cell(QTableWidget* table, int row, int column, const QString& text, bool number) {
+  if (QTableWidgetItem* item = table->item(row, column)) {
+    item->setText(text);
+    return;
+  }
   auto* item = new QTableWidgetItem(text);
   item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
   if (number) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  return item;
+  table->setItem(row, column, item);
 }
 
 }  // namespace
@@ -106,13 +113,14 @@ void VehicleView::showHealth(const protocol::AgentHealth& h) {
                 " MB");
   health_rate_->setText(QString::number(h.health_rate_hz, 'f', 1) + " Hz");
   commands_->setText(QString::number(h.commands_applied));
-  loops_->setRowCount(static_cast<int>(h.loops.size()));
+  if (loops_->rowCount() != static_cast<int>(h.loops.size()))
+    loops_->setRowCount(static_cast<int>(h.loops.size()));
   int row = 0;
   for (const protocol::LoopStat& loop : h.loops) {
-    loops_->setItem(row, 0, cell(QString::fromStdString(loop.name), false));
-    loops_->setItem(row, 1, cell(QString::number(loop.rate_hz, 'f', 1), true));
-    loops_->setItem(row, 2, cell(QString::number(loop.period_max_ms, 'f', 1), true));
-    loops_->setItem(row, 3, cell(QString::number(loop.overruns), true));
+    set_cell(loops_, row, 0, QString::fromStdString(loop.name), false);
+    set_cell(loops_, row, 1, QString::number(loop.rate_hz, 'f', 1), true);
+    set_cell(loops_, row, 2, QString::number(loop.period_max_ms, 'f', 1), true);
+    set_cell(loops_, row, 3, QString::number(loop.overruns), true);
     ++row;
   }
   updateAge();

@@ -49,6 +49,7 @@ void ThumbnailView::showThumbnail(const gslink::ThumbnailFrame& frame) {
   if (has_frame_ && QString::fromStdString(frame_.info.camera) != camera) rate_.clear();
   frame_ = frame;
   has_frame_ = true;
+  scaled_stale_ = true;
   ++shown_;
   rate_.add(frame.arrived_ns);
   update();
@@ -57,6 +58,8 @@ void ThumbnailView::showThumbnail(const gslink::ThumbnailFrame& frame) {
 void ThumbnailView::clear() {
   has_frame_ = false;
   frame_ = {};
+  scaled_ = {};
+  scaled_stale_ = true;
   shown_ = 0;
   rate_.clear();
   update();
@@ -110,8 +113,12 @@ void ThumbnailView::paintEvent(QPaintEvent*) {
   p.fillRect(rect(), QColor(24, 24, 24));
   const FrameMapping map = mapping();
   if (map.valid()) {
-    p.setRenderHint(QPainter::SmoothPixmapTransform);
-    p.drawImage(map.imageRect(), frame_.image);
+    const QRect target = map.imageRect().toRect();
+    if (scaled_stale_ || scaled_.size() != target.size()) {
+      scaled_ = frame_.image.scaled(target.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+      scaled_stale_ = false;
+    }
+    p.drawImage(target.topLeft(), scaled_);
     p.save();
     p.setClipRect(map.imageRect());
     p.setRenderHint(QPainter::Antialiasing);

@@ -70,6 +70,10 @@ class ThumbnailView : public QWidget {
   std::uint64_t shown_ = 0;
   RateMeter rate_;
   std::vector<std::unique_ptr<FrameOverlay>> overlays_;
+  /// frame_.image smoothly scaled to the size it is drawn at: scaled once per frame (or resize),
+  /// so the repaints between frames (label, overlays) are plain copies.
+  QImage scaled_;
+  bool scaled_stale_ = true;
 };
 
 }  // namespace vireo::gslive
