@@ -29,7 +29,7 @@ ThumbnailView::ThumbnailView(QWidget* parent) : QWidget(parent), timer_(new QTim
   setObjectName(QStringLiteral("thumbnailView"));
   setMinimumSize(160, 120);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
-  connect(timer_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+  connect(timer_, &QTimer::timeout, this, &ThumbnailView::refresh);
   timer_->start(kRefreshMs);
 }
 
@@ -67,6 +67,11 @@ void ThumbnailView::clear() {
 
 void ThumbnailView::addOverlay(std::unique_ptr<FrameOverlay> overlay) {
   overlays_.push_back(std::move(overlay));
+  update();
+}
+
+void ThumbnailView::refresh() {
+  if (link::steady_now_ns() - last_paint_ns_ < std::int64_t{kRefreshMs} * 1'000'000) return;
   update();
 }
 
@@ -109,13 +114,19 @@ QString ThumbnailView::overlayText() {
 }
 
 void ThumbnailView::paintEvent(QPaintEvent*) {
+  last_paint_ns_ = link::steady_now_ns();
   QPainter p(this);
   p.fillRect(rect(), QColor(24, 24, 24));
   const FrameMapping map = mapping();
   if (map.valid()) {
     const QRect target = map.imageRect().toRect();
     if (scaled_stale_ || scaled_.size() != target.size()) {
-      scaled_ = frame_.image.scaled(target.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+      // Bilinear, as QPainter::SmoothPixmapTransform draws: QImage::scaled()'s smooth scaling
+      // averages areas and costs several times more when enlarging a thumbnail.
+      scaled_ = QImage(target.size(), QImage::Format_RGB32);
+      QPainter s(&scaled_);
+      s.setRenderHint(QPainter::SmoothPixmapTransform);
+      s.drawImage(QRect(QPoint(0, 0), target.size()), frame_.image);
       scaled_stale_ = false;
     }
     p.drawImage(target.topLeft(), scaled_);

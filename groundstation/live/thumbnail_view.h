@@ -23,7 +23,8 @@ namespace vireo::gslive {
 class ThumbnailView : public QWidget {
   Q_OBJECT
  public:
-  /// The label (rate, age, colour) is refreshed at this period even when no frame comes.
+  /// The label (rate, age, colour) and the overlays are repainted at least this often, by the
+  /// frames themselves while they come, else by refresh().
   static constexpr int kRefreshMs = 200;
 
   explicit ThumbnailView(QWidget* parent = nullptr);
@@ -39,6 +40,10 @@ class ThumbnailView : public QWidget {
   void clear();
   /// Draws `overlay` over every picture, after those added before.
   void addOverlay(std::unique_ptr<FrameOverlay> overlay);
+  /// Repaints unless a repaint happened within the last kRefreshMs: called every kRefreshMs by
+  /// the view's own timer (and by overlays that change between frames), it keeps the label's age
+  /// and the overlays fresh without adding paints while 10 fps thumbnails repaint anyway.
+  void refresh();
 
   /// The mapping between this widget's coordinates and the shown frame's full-resolution pixels
   /// at the widget's current size; invalid when there is no picture.
@@ -74,6 +79,7 @@ class ThumbnailView : public QWidget {
   /// so the repaints between frames (label, overlays) are plain copies.
   QImage scaled_;
   bool scaled_stale_ = true;
+  std::int64_t last_paint_ns_ = 0;  ///< steady clock
 };
 
 }  // namespace vireo::gslive

@@ -196,8 +196,8 @@ void TrackingPanel::attachTo(gslive::ThumbnailView* view) {
   connect(selector, &TemplateSelector::selected, this, &TrackingPanel::onSelected);
   connect(selector, &TemplateSelector::refused, this, &TrackingPanel::onRefused);
   connect(selector, &TemplateSelector::releaseRequested, this, &TrackingPanel::releaseRequested);
-  // The tracked box follows the stream even between thumbnails.
-  connect(timer_, &QTimer::timeout, view, qOverload<>(&QWidget::update));
+  // The tracked box follows the stream even between thumbnails (frames repaint it themselves).
+  connect(timer_, &QTimer::timeout, view, &gslive::ThumbnailView::refresh);
 }
 
 void TrackingPanel::connectCommands(gslink::LinkWorker* worker) {
