@@ -52,6 +52,32 @@ NiceRange nice_range(double min, double max, int ticks) {
   return {lo * step, hi * step, static_cast<int>(hi - lo) + 1};
 }
 
+QList<QPointF> decimate_to_columns(const QList<QPointF>& points, double t_start_s, double t_end_s,
+                                   int columns) {
+  if (columns <= 0 || points.size() <= 2 * columns || !(t_end_s > t_start_s)) return points;
+  const double per_s = columns / (t_end_s - t_start_s);
+  const auto column_of = [&](const QPointF& p) {
+    return static_cast<long long>(std::floor((p.x() - t_start_s) * per_s));
+  };
+  QList<QPointF> out;
+  out.reserve(2 * columns + 2);
+  out.append(points.front());
+  const qsizetype n = points.size();
+  for (qsizetype i = 1; i < n - 1;) {
+    const long long column = column_of(points[i]);
+    qsizetype lo = i, hi = i, j = i + 1;
+    for (; j < n - 1 && column_of(points[j]) == column; ++j) {
+      if (points[j].y() < points[lo].y()) lo = j;
+      if (points[j].y() > points[hi].y()) hi = j;
+    }
+    out.append(points[std::min(lo, hi)]);
+    if (lo != hi) out.append(points[std::max(lo, hi)]);
+    i = j;
+  }
+  if (n > 1) out.append(points.back());
+  return out;
+}
+
 TimeChart::TimeChart(const QString& title, bool angle, double min_span, QWidget* parent)
     : angle_(angle), min_span_(min_span), chart_(new QChart()) {
   chart_->setTitle(title);
@@ -147,6 +173,7 @@ void TimeChart::trim(double t_end_s, double window_s) {
 
 void TimeChart::present(double t_end_s, double window_s) {
   const double t_start = t_end_s - window_s;
+  const int columns = view_->isVisible() ? static_cast<int>(chart_->plotArea().width()) : 0;
   double lo = INFINITY, hi = -INFINITY;
   for (auto& [name, l] : lines_) {
     if (auto r = l->points.valueRange()) {
@@ -154,7 +181,9 @@ void TimeChart::present(double t_end_s, double window_s) {
       hi = std::max(hi, r->second);
     }
     if (!l->points.dirty()) continue;
-    l->series->replace(l->points.points());
+    l->series->replace(columns > 0
+                           ? decimate_to_columns(l->points.points(), t_start, t_end_s, columns)
+                           : l->points.points());
     l->points.markClean();
   }
   // QValueAxis::setRange() is a no-op for an unchanged range; every real change re-lays out the

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <QColor>
+#include <QList>
+#include <QPointF>
 #include <QString>
 
 #include <map>
@@ -40,6 +42,13 @@ struct NiceRange {
 };
 NiceRange nice_range(double min, double max, int ticks);
 
+/// `points` (increasing x) as drawn `columns` pixels wide over [t_start_s, t_end_s]: the first and
+/// last point, and in each pixel column its lowest and highest point, in their order. Unchanged
+/// when there are no more than 2 points per column (or no columns). A line drawn from the result
+/// covers the same pixels; stroking and painting cost follows the points handed to Qt Charts.
+QList<QPointF> decimate_to_columns(const QList<QPointF>& points, double t_start_s, double t_end_s,
+                                   int columns);
+
 class TimeChart {
  public:
   /// `angle`: values are degrees and unwrapped (no jumps across +-180); `min_span` is the
@@ -58,6 +67,8 @@ class TimeChart {
   void trim(double t_end_s, double window_s);
   /// Hands changed lines to Qt Charts with one QXYSeries::replace() each and sets the axes to
   /// [t_end_s - window_s, t_end_s] and the lines' nice value range (each axis only if it moved).
+  /// On screen each line is decimate_to_columns() of its points to the plot's width; off screen
+  /// (never shown: no plot width) every point is handed over.
   void present(double t_end_s, double window_s);
   void clear();
 

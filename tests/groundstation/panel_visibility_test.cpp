@@ -9,6 +9,8 @@
 #include <QTest>
 #include <QValueAxis>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -211,6 +213,38 @@ TEST(NiceRange, IsTheRangeAndTicksOfQValueAxisApplyNiceNumbers) {
   EXPECT_DOUBLE_EQ(n.min, -20);
   EXPECT_DOUBLE_EQ(n.max, 30);
   EXPECT_EQ(n.ticks, 6);
+}
+
+TEST(DecimateToColumns, KeepsTheEndsAndEachColumnsLowestAndHighestInOrder) {
+  // 60 s at 20 Hz of a fast wiggle, drawn 150 px wide: 8 points per column.
+  QList<QPointF> points;
+  for (int n = 0; n <= 1200; ++n) {
+    const double t = n / 20.0;
+    points.append({t, std::sin(7 * t) + 0.01 * n});
+  }
+  const QList<QPointF> out = gscharts::decimate_to_columns(points, 0, 60, 150);
+  EXPECT_LE(out.size(), 2 * 150 + 2);
+  EXPECT_GE(out.size(), 150);
+  EXPECT_EQ(out.front(), points.front());
+  EXPECT_EQ(out.back(), points.back());
+  for (qsizetype i = 1; i < out.size(); ++i) ASSERT_LT(out[i - 1].x(), out[i].x()) << i;
+  // Each interior column's extremes are among the points kept.
+  for (int column = 1; column < 149; ++column) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const QPointF& p : points) {
+      if (static_cast<int>(std::floor(p.x() * 150 / 60)) != column) continue;
+      lo = std::min(lo, p.y());
+      hi = std::max(hi, p.y());
+    }
+    const auto kept = [&](double y) {
+      return std::any_of(out.begin(), out.end(), [&](const QPointF& p) { return p.y() == y; });
+    };
+    EXPECT_TRUE(kept(lo)) << column;
+    EXPECT_TRUE(kept(hi)) << column;
+  }
+  // At most 2 points per column: handed over as they are.
+  EXPECT_EQ(gscharts::decimate_to_columns(points, 0, 60, 600), points);
+  EXPECT_EQ(gscharts::decimate_to_columns(points, 0, 60, 0), points);
 }
 
 }  // namespace
