@@ -56,3 +56,13 @@ if(TARGET vireo::gsfuzzyview)
   target_compile_definitions(vireo-bench-tuner PRIVATE
     VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
 endif()
+
+# The ground station's GUI under the demo's telemetry, the real MainWindow without a link
+# (issue 16's bars: <= 20 % of one core with every panel open, no event-loop stall over 30 ms).
+if(TARGET vireo::gsapp)
+  add_executable(vireo-bench-groundstation groundstation_bench.cpp)
+  target_include_directories(vireo-bench-groundstation PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}/../groundstation")
+  target_link_libraries(vireo-bench-groundstation PRIVATE vireo_options vireo::gsapp
+                                                          benchmark::benchmark)
+endif()
