@@ -68,10 +68,10 @@ void Probation::observe_link(std::int64_t now_ns, bool alive) {
 
 const std::optional<ProbationVerdict>& Probation::verdict(std::int64_t now_ns) {
   if (!verdict_ && !within_window(now_ns)) {
-    decide(true, samples_ == 0
-                     ? "kept after " + seconds(limits_.window_s) + " (no target was tracked)"
-                     : "kept after " + seconds(limits_.window_s) + ", error RMS " +
-                           px(error_rms_px()));
+    decide(true,
+           samples_ == 0
+               ? "kept after " + seconds(limits_.window_s) + " (no target was tracked)"
+               : "kept after " + seconds(limits_.window_s) + ", error RMS " + px(error_rms_px()));
   }
   return verdict_;
 }

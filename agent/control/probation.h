@@ -36,9 +36,9 @@ enum class TargetState { idle = 0, tracking = 1, coasting = 2, lost = 3 };
 
 struct ProbationVerdict {
   bool keep = true;
-  std::string reason;        ///< why it was rolled back, or what the window saw when kept
-  double error_rms_px = 0;   ///< over the tracked samples of the window
-  std::uint32_t samples = 0; ///< tracked samples judged
+  std::string reason;         ///< why it was rolled back, or what the window saw when kept
+  double error_rms_px = 0;    ///< over the tracked samples of the window
+  std::uint32_t samples = 0;  ///< tracked samples judged
 };
 
 class Probation {

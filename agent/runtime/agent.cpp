@@ -179,9 +179,9 @@ int Agent::open_link() {
     log("running without a link (--no-link)");
     return 0;
   }
-  auto opened =
-      AgentLink::open(io_, options_, *key_, {publisher_, telemetry_, loops_, *controllers_, *probation_},
-                      [this](const std::string& line) { log(line); });
+  auto opened = AgentLink::open(io_, options_, *key_,
+                                {publisher_, telemetry_, loops_, *controllers_, *probation_},
+                                [this](const std::string& line) { log(line); });
   if (!opened) return opened.error();
   link_ = std::move(*opened);
   link_->on_command_done = [this](const Command& c, const std::string& outcome) {
@@ -333,10 +333,9 @@ void Agent::on_probation(const ProbationStatus& s, bool rolled_back) {
   if (!rolled_back) return;
   for (const control::SlotStatus& st : controllers_->status()) {
     if (st.slot != s.slot) continue;
-    flight_log_->controller(st.slot, st.version, control::hex(st.sha256),
-                            controllers_->file(st.slot, st.version),
-                            "running again: version " + std::to_string(s.version) +
-                                " failed its probation");
+    flight_log_->controller(
+        st.slot, st.version, control::hex(st.sha256), controllers_->file(st.slot, st.version),
+        "running again: version " + std::to_string(s.version) + " failed its probation");
   }
 }
 

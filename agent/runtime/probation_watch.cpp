@@ -36,8 +36,8 @@ std::optional<std::string> ProbationWatch::check(const SetController& c) {
   if (!std::isfinite(c.max_error_px) || c.max_error_px < 0) {
     return "set_controller: max_error_px " + std::to_string(c.max_error_px) + " is not >= 0";
   }
-  if (c.probation_flags & ~(SetController::kRollbackOnTargetLost |
-                            SetController::kRollbackOnLinkLost)) {
+  if (c.probation_flags &
+      ~(SetController::kRollbackOnTargetLost | SetController::kRollbackOnLinkLost)) {
     return "set_controller: probation_flags " + std::to_string(c.probation_flags) +
            " has unknown bits (1 target lost, 2 link lost)";
   }
@@ -62,9 +62,8 @@ std::uint64_t ProbationWatch::fallback_for(const std::string& slot, std::uint64_
   return running;
 }
 
-void ProbationWatch::start(const std::string& slot, std::uint64_t version,
-                           std::uint64_t fallback, const control::ProbationLimits& limits,
-                           std::int64_t now_ns) {
+void ProbationWatch::start(const std::string& slot, std::uint64_t version, std::uint64_t fallback,
+                           const control::ProbationLimits& limits, std::int64_t now_ns) {
   if (auto it = by_slot_.find(slot); it != by_slot_.end() && it->second.ended_ns < 0) {
     end(it->second, kEndedByOperator, "replaced by version " + std::to_string(version), now_ns);
     report_(it->second.status, false);
@@ -95,8 +94,7 @@ void ProbationWatch::operator_rollback(const std::string& slot, std::int64_t now
 void ProbationWatch::on_tracking(const protocol::TrackingState& t, std::int64_t now_ns) {
   for (auto& [slot, r] : by_slot_) {
     if (r.ended_ns >= 0) continue;
-    r.probation.observe_tick(now_ns, static_cast<control::TargetState>(t.state),
-                             error_of(slot, t));
+    r.probation.observe_tick(now_ns, static_cast<control::TargetState>(t.state), error_of(slot, t));
     settle(slot, r, now_ns);
   }
 }
@@ -134,8 +132,9 @@ void ProbationWatch::settle(const std::string& slot, Running& r, std::int64_t no
   }
   auto back = controllers_.rollback(slot, r.fallback);
   std::string reason = verdict->reason;
-  if (!back) reason += "; the rollback to version " + std::to_string(r.fallback) +
-                       " failed: " + back.error();
+  if (!back)
+    reason +=
+        "; the rollback to version " + std::to_string(r.fallback) + " failed: " + back.error();
   end(r, kRolledBack, reason, now_ns);
   log_("controller " + slot + ": version " + std::to_string(r.version) +
        (back ? " rolled back to " + std::to_string(r.fallback) : std::string(" NOT rolled back")) +
@@ -143,8 +142,7 @@ void ProbationWatch::settle(const std::string& slot, Running& r, std::int64_t no
   report_(r.status, back.ok());
 }
 
-void ProbationWatch::end(Running& r, std::uint8_t state, std::string reason,
-                         std::int64_t now_ns) {
+void ProbationWatch::end(Running& r, std::uint8_t state, std::string reason, std::int64_t now_ns) {
   refresh(r, now_ns);
   r.ended_ns = now_ns;
   r.status.state = state;

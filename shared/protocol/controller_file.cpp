@@ -30,8 +30,7 @@ base::Result<ControllerFile, std::string> decode_controller_file(
            std::to_string(rest) + " follow";
   }
   if (f.info.sha256.size() != 32) {
-    return "controller_file: sha256 has " + std::to_string(f.info.sha256.size()) +
-           " bytes, not 32";
+    return "controller_file: sha256 has " + std::to_string(f.info.sha256.size()) + " bytes, not 32";
   }
   f.text.assign(bytes.begin() + static_cast<std::ptrdiff_t>(r.position()), bytes.end());
   return f;

@@ -32,14 +32,14 @@ inline constexpr std::array<std::string_view, 17> kEventKinds = {
     "template_released",     // (the command fields)
     "command",               // command_id, command, result, reason
     "controller_installed",  // slot, version, sha256, attachment (the whole file)
-    "probation",             // slot, version, result (on_probation, kept, rolled_back, ended), reason
-    "link_lost",             // text: the peer
-    "link_regained",         // text: the peer
-    "target_lost",           // camera, frame_stamp_ns
-    "target_reacquired",     // camera, frame_stamp_ns
-    "log_dropped",           // text: how many messages the logger dropped since the last one
-    "link_event",            // the ground station's link: connecting, connected, lost, restarted
-    "operator",              // an operator action in the ground station (text)
+    "probation",          // slot, version, result (on_probation, kept, rolled_back, ended), reason
+    "link_lost",          // text: the peer
+    "link_regained",      // text: the peer
+    "target_lost",        // camera, frame_stamp_ns
+    "target_reacquired",  // camera, frame_stamp_ns
+    "log_dropped",        // text: how many messages the logger dropped since the last one
+    "link_event",         // the ground station's link: connecting, connected, lost, restarted
+    "operator",           // an operator action in the ground station (text)
 };
 
 bool is_event_kind(std::string_view kind);

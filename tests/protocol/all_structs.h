@@ -14,7 +14,7 @@ using AllStructs =
                      ReasonCount, LinkCounters, SetHealthRate, CameraDesc, SetThumbnails,
                      ControllerStatus, RecordingStatus, SetController, RollbackController,
                      StateEstimate, ThumbnailInfo, TrackingState, PixelPoint, AttitudeEstimate,
-                     StereoEstimate, SelectTemplate, SetHeadingControl, GetController,
-                     HeldVersion, ControllerFileInfo, ProbationStatus>;
+                     StereoEstimate, SelectTemplate, SetHeadingControl, GetController, HeldVersion,
+                     ControllerFileInfo, ProbationStatus>;
 
 }  // namespace vireo::protocol::testing
