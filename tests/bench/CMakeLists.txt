@@ -66,5 +66,11 @@ if(TARGET vireo::gsapp)
   target_include_directories(vireo-bench-groundstation PRIVATE
     "${CMAKE_CURRENT_SOURCE_DIR}/../groundstation")
   target_link_libraries(vireo-bench-groundstation PRIVATE vireo_options vireo::gsapp
+                                                          vireo::logread vireo::logjson
                                                           benchmark::benchmark)
+  # The recorded-flight case runs the real agent and reads its log.
+  target_compile_definitions(vireo-bench-groundstation PRIVATE
+    VIREO_AGENT_PATH="$<TARGET_FILE:vireo-agent>"
+    VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
+  add_dependencies(vireo-bench-groundstation vireo-agent)
 endif()

@@ -29,7 +29,10 @@
 #include "app/main_window.h"
 #include "link/link.h"
 #include "link/link_worker.h"
+#include "recorded_flight.h"
 #include "synthetic_telemetry.h"
+#include "tuning/slot_tuner.h"
+#include "tuning/tuner_panel.h"
 
 namespace {
 
@@ -172,6 +175,100 @@ BENCHMARK(BM_GroundStationDemo)
     ->Args({static_cast<int>(Layout::all_visible), 20})
     ->Args({static_cast<int>(Layout::default_layout), 20})
     ->Args({static_cast<int>(Layout::live_only), 20})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
+
+// A flight recorded by the real agent (recorded_flight.h), replayed into the real window in real
+// time with every dock visible, the Tuner among them, its cursors, rule heat and trail fed by
+// the flight's TrackingState. Measured after the first 2 s.
+void replay_recorded(gsapp::MainWindow& w, const bench::RecordedFlight& f, std::size_t& next,
+                     double until_s) {
+  gslink::LinkWorker* link = w.linkWorker();
+  const auto until_ns = static_cast<std::int64_t>(until_s * 1e9);
+  const std::int64_t from_ns = next < f.items.size() ? f.items[next].t_ns : until_ns;
+  QElapsedTimer wall;
+  wall.start();
+  QEventLoop loop;
+  QTimer step;
+  step.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&step, &QTimer::timeout, &loop, [&] {
+    const std::int64_t now = from_ns + wall.nsecsElapsed();
+    for (; next < f.items.size() && f.items[next].t_ns <= std::min(now, until_ns); ++next) {
+      std::visit(
+          [&](const auto& m) {
+            using T = std::decay_t<decltype(m)>;
+            if constexpr (std::is_same_v<T, protocol::VehicleState>) {
+              emit link->vehicleStateReceived(m);
+            } else if constexpr (std::is_same_v<T, protocol::TrackingState>) {
+              emit link->trackingStateReceived(m);
+            } else if constexpr (std::is_same_v<T, protocol::AttitudeEstimate>) {
+              emit link->attitudeEstimateReceived(m);
+            } else if constexpr (std::is_same_v<T, protocol::StereoEstimate>) {
+              emit link->stereoEstimateReceived(m);
+            } else if constexpr (std::is_same_v<T, protocol::AgentHealth>) {
+              emit link->healthReceived(m);
+            } else if constexpr (std::is_same_v<T, protocol::RecordingStatus>) {
+              emit link->recordingStatusReceived(m);
+            } else {
+              gslink::ThumbnailFrame frame = m;
+              frame.arrived_ns = link::steady_now_ns();
+              emit link->thumbnailReceived(frame);
+            }
+          },
+          f.items[next].what);
+    }
+    if (next >= f.items.size() || now >= until_ns) loop.quit();
+  });
+  step.start(1000 / 60);
+  loop.exec();
+}
+
+void BM_GroundStationRecordedFlight(benchmark::State& state) {
+  const double seconds = static_cast<double>(state.range(0));
+  static QTemporaryDir dir;
+  static const bench::RecordedFlight flight = bench::record_flight(
+      VIREO_AGENT_PATH, VIREO_CONTROLLERS_DIR, dir.path().toStdString(), seconds + 2.5);
+  QTemporaryDir settings_dir;
+  qputenv("VIREO_GS_SETTINGS", QDir(settings_dir.path()).filePath("gs.ini").toUtf8());
+  gsapp::MainWindow w;
+  w.resize(1280, 800);
+  w.show();
+  arrange(w, Layout::all_visible);
+  w.showPanel(QStringLiteral("tuner"));
+  for (const protocol::ControllerFile& c : flight.controllers) {
+    emit w.linkWorker()->controllerFileReceived(c);
+  }
+  const gstuning::SlotTuner* pan = w.tunerPanel()->tuner(0);
+  int live_tracked = 0;  // TrackingStates the pan tuner drew as a tracked target
+  QObject::connect(pan, &gstuning::SlotTuner::liveChanged,
+                   [&] { live_tracked += pan->live().valid; });
+  std::size_t next = 0;
+  replay_recorded(w, flight, next, 2);  // warm-up: lines, labels, the tuner's pages
+  double cpu = 0, stall = 0, simulated = 0;
+  for (auto _ : state) {
+    g_app->resetMax();
+    const double c0 = process_cpu_s();
+    const std::int64_t from_ns = flight.items[next].t_ns;
+    replay_recorded(w, flight, next, 2 + seconds);
+    cpu += process_cpu_s() - c0;
+    stall = std::max(stall, g_app->maxMs());
+    simulated += static_cast<double>(flight.items[next - 1].t_ns - from_ns) * 1e-9;
+  }
+  if (!pan->runningDefinition() || live_tracked < 100) {
+    state.SkipWithError("the tuner did not get the flown pan controller and its live state");
+  }
+  state.counters["tuner_live_tracked"] = live_tracked;
+  state.counters["cpu_pct"] = 100 * cpu / simulated;
+  state.counters["max_stall_ms"] = stall;
+  state.counters["replayed_s"] = simulated;
+  state.counters["messages"] = static_cast<double>(next);
+  state.counters["bar_cpu_pct"] = 20;
+  state.counters["bar_stall_ms"] = 30;
+}
+BENCHMARK(BM_GroundStationRecordedFlight)
+    ->ArgNames({"sim_s"})
+    ->Arg(20)
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);
