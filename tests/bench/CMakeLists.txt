@@ -53,10 +53,12 @@ if(TARGET vireo::gsfuzzyview)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   add_executable(vireo-bench-tuner tuner_bench.cpp tuner_page_bench.cpp)
   target_link_libraries(vireo-bench-tuner PRIVATE vireo_options vireo::gstuning vireo::fuzzy_io
-                                                  Qt6::Test
+                                                  vireo::logread vireo::logjson Qt6::Test
                                                   benchmark::benchmark)
   target_compile_definitions(vireo-bench-tuner PRIVATE
+    VIREO_AGENT_PATH="$<TARGET_FILE:vireo-agent>"
     VIREO_CONTROLLERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/controllers")
+  add_dependencies(vireo-bench-tuner vireo-agent)
 endif()
 
 # The ground station's GUI under the demo's telemetry, the real MainWindow without a link

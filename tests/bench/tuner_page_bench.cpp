@@ -2,13 +2,14 @@
 // redraws at >= 30 frames/s): one frame = one mouse move of the output's sector handle (the real
 // VariableView, through the SlotTuner: validation, undo step, surface recomputed with the shared
 // engine, change against the running version) + one 30 Hz TrackingState (cursors, rule heat,
-// trail) + a repaint of the whole page. The tracking states are synthetic: a target circling
-// the image centre, 60 px out, once every 4 s.
+// trail) + a repaint of the whole page. The tracking states are recorded: 8 s of the manual
+// scenario flown by the real agent with a mark tracked (recorded_flight.h), replayed in a loop.
 #include <benchmark/benchmark.h>
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QImage>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -17,6 +18,7 @@
 #include <string>
 
 #include "fuzzyview/variable_view.h"
+#include "recorded_flight.h"
 #include "tuning/slot_page.h"
 #include "tuning/slot_tuner.h"
 
@@ -45,21 +47,32 @@ void feed_running(gstuning::SlotTuner& tuner) {
   tuner.onControllerFile(f);
 }
 
+// The TrackingStates of a recorded flight in which the target is tracked or coasting.
+const std::vector<protocol::TrackingState>& recorded_tracking() {
+  static QTemporaryDir dir;
+  static const std::vector<protocol::TrackingState> states = [] {
+    const auto flight =
+        bench::record_flight(VIREO_AGENT_PATH, VIREO_CONTROLLERS_DIR, dir.path().toStdString(), 8);
+    std::vector<protocol::TrackingState> out;
+    for (const auto& item : flight.items) {
+      const auto* t = std::get_if<protocol::TrackingState>(&item.what);
+      if (t && (t->state == 1 || t->state == 2)) out.push_back(*t);
+    }
+    if (out.size() < 60) throw std::runtime_error("the recorded flight tracked nothing");
+    return out;
+  }();
+  return states;
+}
+
 protocol::TrackingState tracking_at(int frame) {
-  protocol::TrackingState t;
-  const double phase = frame / 120.0 * 2 * M_PI;
-  t.state = 1;
-  t.stamp_ns = frame * 33'333'333LL;
-  t.err_u_px = static_cast<float>(60 * std::cos(phase));
-  t.derr_u_px = static_cast<float>(-60 * std::sin(phase) * 2 * M_PI / 120);
-  t.pan_move_cnt = static_cast<float>(0.1 * t.err_u_px);
-  t.pan_rules.assign(49, 0);
-  t.pan_rules[(frame / 10) % 49] = 255;
-  t.pan_rules[(frame / 10 + 1) % 49] = 90;
+  const auto& states = recorded_tracking();
+  protocol::TrackingState t = states[static_cast<std::size_t>(frame) % states.size()];
+  t.stamp_ns = frame * 33'333'333LL;  // one clock for the trail across the loop's turns
   return t;
 }
 
 void BM_TunerPageDragFrame(benchmark::State& state) {
+  recorded_tracking();  // the recording, before the timing
   gstuning::SlotTuner tuner(QStringLiteral("pan"));
   gstuning::SlotPage page(tuner);
   page.resize(1400, 800);
@@ -92,6 +105,7 @@ BENCHMARK(BM_TunerPageDragFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The live cursors alone (no drag): what a shown tuner costs per TrackingState.
 void BM_TunerPageLiveFrame(benchmark::State& state) {
+  recorded_tracking();
   gstuning::SlotTuner tuner(QStringLiteral("pan"));
   gstuning::SlotPage page(tuner);
   page.resize(1400, 800);
