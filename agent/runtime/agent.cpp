@@ -32,6 +32,10 @@ Agent::Agent(AgentOptions options, std::optional<Key> key, SourceDecorator decor
       publisher_(io_, options_, telemetry_, loops_) {
   publisher_.on_health = [this](AgentHealth h) { deliver_health(std::move(h)); };
   publisher_.on_state = [this](const VehicleState& s) { deliver(s); };
+  loops_.on_scripted_select = [this](const ScriptedSelect& s, const sensor::Frame& f,
+                                     const std::string& why) {
+    if (flight_log_) flight_log_->scripted_select(s, f.stamp_ns, why);
+  };
 }
 
 Agent::~Agent() = default;
@@ -148,6 +152,7 @@ int Agent::open_flight_log() {
   id.source = options_.source;
   id.scenario = options_.scenario;
   id.seed = options_.seed;
+  id.log_thumbnails = describe(options_.log_thumbnails);
   if (key_) {
     const std::string_view bytes(reinterpret_cast<const char*>(key_->data()), key_->size());
     id.key_id = control::hex(control::sha256(bytes), 8);
@@ -222,6 +227,18 @@ void Agent::start_source(SourcePump::Factory factory, bool source_times_duration
   telemetry_.on_thumbnail = [this](std::vector<std::uint8_t> bytes) {
     boost::asio::post(io_, [this, bytes = std::move(bytes)] { deliver_thumbnail(bytes); });
   };
+  if (flight_log_ && options_.log_thumbnails) {
+    const LogThumbnails& t = *options_.log_thumbnails;
+    SetThumbnails s;
+    s.rate_hz = static_cast<float>(t.rate_hz);
+    s.max_width = static_cast<std::uint16_t>(t.max_width);
+    s.quality = static_cast<std::uint8_t>(t.quality);
+    telemetry_.set_log_thumbnails(s);
+    // The recorder queues from any thread: no hop through the I/O thread.
+    telemetry_.on_log_thumbnail = [this](std::vector<std::uint8_t> bytes) {
+      flight_log_->thumbnail(bytes);
+    };
+  }
   pump_ = std::make_unique<SourcePump>(
       std::move(factory), pc,
       [this](const std::string& line) {
@@ -340,7 +357,8 @@ void Agent::on_probation(const ProbationStatus& s, bool rolled_back) {
 }
 
 void Agent::deliver_thumbnail(const std::vector<std::uint8_t>& bytes) {
-  if (flight_log_) flight_log_->thumbnail(bytes);
+  // With --log-thumbnails the log has its own (start_source), not the streamed ones.
+  if (flight_log_ && !options_.log_thumbnails) flight_log_->thumbnail(bytes);
   if (link_) link_->broadcast_transfer(ContentKind::thumbnail_jpeg, bytes);
 }
 

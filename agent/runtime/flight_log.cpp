@@ -73,7 +73,8 @@ base::Result<std::unique_ptr<FlightLog>, std::string> FlightLog::open(const fs::
                             {"agent_version", identity.agent_version},
                             {"command_line", identity.command_line},
                             {"source", identity.source},
-                            {"key_id", identity.key_id}};
+                            {"key_id", identity.key_id},
+                            {"log_thumbnails", identity.log_thumbnails}};
   if (identity.source == "sim") {
     meta["scenario"] = identity.scenario;
     meta["seed"] = identity.seed ? std::to_string(*identity.seed) : "the scenario's";
@@ -180,6 +181,22 @@ void FlightLog::thumbnail(const std::vector<std::uint8_t>& transfer) {
   if (!th) return;  // the agent made it: cannot happen, and a log never holds a half image
   const std::int64_t t = log_time(th->info.stamp_ns);
   recorder_->record_image("/thumbnail", t, {th->info.camera, "jpeg", std::move(th->jpeg)});
+}
+
+void FlightLog::scripted_select(const ScriptedSelect& s, std::int64_t frame_stamp_ns,
+                                const std::string& outcome) {
+  LogEvent e;
+  e.kind = "template_selected";
+  e.camera = s.camera;
+  e.frame_stamp_ns = frame_stamp_ns;
+  e.x_px = s.x_px;
+  e.y_px = s.y_px;
+  e.width_px = s.width_px;
+  e.height_px = s.height_px;
+  e.result = outcome.empty() ? "applied" : "rejected";
+  e.reason = outcome;
+  e.text = "scripted by --select" + (outcome.empty() ? std::string() : ": " + outcome);
+  event(std::move(e));
 }
 
 void FlightLog::command(const protocol::Command& c, const std::string& outcome) {

@@ -47,7 +47,8 @@ class FlightLog {
     std::string source;  ///< --source as given
     std::string scenario;
     std::optional<std::uint64_t> seed;
-    std::string key_id;  ///< the first 8 bytes of the key's SHA-256, hex; never the key
+    std::string key_id;          ///< the first 8 bytes of the key's SHA-256, hex; never the key
+    std::string log_thumbnails;  ///< --log-thumbnails, described (options.h)
   };
 
   /// Creates the file (and its folder) and writes the metadata and the "start" event.
@@ -69,6 +70,10 @@ class FlightLog {
   /// A thumbnail transfer (ThumbnailInfo then the JPEG): the image on "/thumbnail" as
   /// foxglove.CompressedImage, its timestamp the log time of the frame's stamp.
   void thumbnail(const std::vector<std::uint8_t>& transfer);
+  /// The --select selection on the frame stamped `frame_stamp_ns` ("" = applied, else the
+  /// reason): a template_selected event like an operator's, command_id 0.
+  void scripted_select(const ScriptedSelect& s, std::int64_t frame_stamp_ns,
+                       const std::string& outcome);
   /// An operator's command and what came of it ("" = applied, else the reason).
   void command(const protocol::Command& c, const std::string& outcome);
   /// A controller file now running in `slot` (at start, installed, or rolled back to): the file

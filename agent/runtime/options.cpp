@@ -91,6 +91,37 @@ base::Result<ScriptedSelect, std::string> parse_select(const std::string& text) 
   return s;
 }
 
+base::Result<LogThumbnails, std::string> parse_log_thumbnails(const std::string& text) {
+  const std::vector<std::string_view> parts = vireo::text::split_list(text, ':');
+  const std::string quoted = "'" + text + "'";
+  if (parts.size() > 3) return quoted + " is not RATE_HZ[:WIDTH_PX[:QUALITY]]";
+  LogThumbnails t;
+  const auto rate = vireo::text::parse_double(parts[0]);
+  if (!rate) return quoted + ": RATE_HZ " + rate.error();
+  if (*rate < 0 || *rate > 30) {
+    return quoted + ": RATE_HZ '" + std::string(parts[0]) + "' is outside 0..30";
+  }
+  t.rate_hz = *rate;
+  if (parts.size() > 1) {
+    const auto width = vireo::text::parse_int(parts[1], 16, 4096);
+    if (!width) return quoted + ": WIDTH_PX " + width.error();
+    t.max_width = *width;
+  }
+  if (parts.size() > 2) {
+    const auto quality = vireo::text::parse_int(parts[2], 1, 100);
+    if (!quality) return quoted + ": QUALITY " + quality.error();
+    t.quality = *quality;
+  }
+  return t;
+}
+
+std::string describe(const std::optional<LogThumbnails>& t) {
+  if (!t) return "as streamed";
+  if (t->rate_hz == 0) return "none";
+  return number_text(t->rate_hz) + " Hz, " + std::to_string(t->max_width) + " px, quality " +
+         std::to_string(t->quality);
+}
+
 namespace {
 
 // The command line as CLI11 fills it in, before its options are checked against each other.
@@ -103,6 +134,7 @@ struct CommandLine {
   std::string estimates;
   std::string select;
   std::string log;
+  std::string log_thumbnails;
   CLI::Option* scenario = nullptr;
   CLI::Option* seed_opt = nullptr;
 };
@@ -174,6 +206,14 @@ void add_source_options(CLI::App& app, CommandLine& c) {
                  "where the dated flight logs go (default: $VIREO_LOG_DIR, else "
                  "$XDG_STATE_HOME/vireo/logs, else ~/.local/state/vireo/logs)");
   app.add_flag("--no-log", o.no_log, "fly without a flight log")->excludes(log);
+  app.add_option("--log-thumbnails", c.log_thumbnails,
+                 "the log's own thumbnails of the streamed camera: RATE_HZ[:WIDTH_PX[:QUALITY]] "
+                 "(0 = none; width 320 and quality 70 when left out; default: the log records "
+                 "the thumbnails as streamed)")
+      ->check([](const std::string& text) {
+        auto t = parse_log_thumbnails(text);
+        return t ? std::string() : t.error();
+      });
   app.add_flag("--progress", o.progress,
                "show progress (frames, rate, time left) even when stderr is not a terminal");
 }
@@ -187,6 +227,7 @@ std::string finish(CommandLine& c) {
   if (!c.estimates.empty()) o.estimates_dir = c.estimates;
   if (!c.select.empty()) o.select = parse_select(c.select).value();
   if (!c.log.empty()) o.log_file = c.log;
+  if (!c.log_thumbnails.empty()) o.log_thumbnails = parse_log_thumbnails(c.log_thumbnails).value();
   if (o.source != "sim" && (c.scenario->count() > 0 || c.seed_opt->count() > 0)) {
     return std::string("vireo-agent: ") + (c.scenario->count() > 0 ? "--scenario" : "--seed") +
            " applies only to --source sim (see --help)\n";

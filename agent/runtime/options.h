@@ -25,6 +25,20 @@ struct ScriptedSelect {
 /// Parses the --select text, or says what is wrong with it.
 base::Result<ScriptedSelect, std::string> parse_select(const std::string& text);
 
+/// --log-thumbnails RATE_HZ[:WIDTH_PX[:QUALITY]]: the flight log's own thumbnails of the
+/// streamed camera, independent of the link's. The bounds are set_thumbnails' (0..30 Hz, 0 =
+/// none; 16..4096 px; 1..100); what is left out is the stream's default.
+struct LogThumbnails {
+  double rate_hz = 10;
+  int max_width = 320;
+  int quality = 70;
+};
+
+/// Parses the --log-thumbnails text, or says what is wrong with it.
+base::Result<LogThumbnails, std::string> parse_log_thumbnails(const std::string& text);
+/// "2 Hz, 160 px, quality 70", "none": the log's `vireo` metadata.
+std::string describe(const std::optional<LogThumbnails>& t);
+
 struct AgentOptions {
   /// Where frames come from: "none" (link only), "sim", "dataset:DIR", "v4l2:/dev/videoN",
   /// "video:FILE" (see io::parse_source_spec). The default stays "none" so a bare agent is the
@@ -47,6 +61,8 @@ struct AgentOptions {
   std::optional<std::filesystem::path> log_file;
   std::filesystem::path log_dir;
   bool no_log = false;
+  /// --log-thumbnails; nullopt = the log records the streamed thumbnails.
+  std::optional<LogThumbnails> log_thumbnails;
 
   std::string listen = "0.0.0.0:47800";
   std::vector<std::string> gs;  ///< ground stations to push to without waiting to hear them

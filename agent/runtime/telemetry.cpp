@@ -89,23 +89,41 @@ void Telemetry::open(const sensor::FrameSource& source) {
   }
 }
 
+bool Telemetry::due(float rate_hz, std::int64_t now, std::int64_t& next_ns) {
+  if (rate_hz <= 0 || now < next_ns) return false;
+  const auto period = static_cast<std::int64_t>(1e9 / rate_hz);
+  // Keep the rate when frames come late, without bursts after a stall.
+  next_ns = std::max(next_ns + period, now + period / 2);
+  return true;
+}
+
 void Telemetry::observe(const sensor::Event& event) {
   if (const auto* f = std::get_if<sensor::Frame>(&event)) {
     SetThumbnails s;
+    std::optional<SetThumbnails> l;
+    bool stream = false, log = false;
     const std::int64_t now = link::steady_now_ns();
     {
       std::lock_guard lock(mutex_);
       s = settings_;
-      if (f->camera != s.camera || s.rate_hz <= 0 || now < next_thumbnail_ns_ || f->image.empty())
-        return;
-      const auto period = static_cast<std::int64_t>(1e9 / s.rate_hz);
-      // Keep the rate when frames come late, without bursts after a stall.
-      next_thumbnail_ns_ = std::max(next_thumbnail_ns_ + period, now + period / 2);
+      l = log_settings_;
+      if (f->camera != s.camera || f->image.empty()) return;
+      stream = due(s.rate_hz, now, next_thumbnail_ns_);
+      log = l && due(l->rate_hz, now, next_log_thumbnail_ns_);
     }
-    protocol::ThumbnailInfo info = make_thumbnail(*f, s.max_width, s.quality, jpeg_);
-    if (jpeg_.empty()) return;
-    info.encode_us = static_cast<std::uint32_t>((link::steady_now_ns() - now) / 1000);
-    if (on_thumbnail) on_thumbnail(protocol::encode_thumbnail(info, jpeg_));
+    if (stream) {
+      protocol::ThumbnailInfo info = make_thumbnail(*f, s.max_width, s.quality, jpeg_);
+      info.encode_us = static_cast<std::uint32_t>((link::steady_now_ns() - now) / 1000);
+      if (!jpeg_.empty() && on_thumbnail) on_thumbnail(protocol::encode_thumbnail(info, jpeg_));
+    }
+    if (log) {
+      const std::int64_t start = link::steady_now_ns();
+      protocol::ThumbnailInfo info = make_thumbnail(*f, l->max_width, l->quality, jpeg_);
+      info.encode_us = static_cast<std::uint32_t>((link::steady_now_ns() - start) / 1000);
+      if (!jpeg_.empty() && on_log_thumbnail) {
+        on_log_thumbnail(protocol::encode_thumbnail(info, jpeg_));
+      }
+    }
     return;
   }
   std::lock_guard lock(mutex_);
@@ -155,6 +173,12 @@ std::string Telemetry::set_thumbnails(const SetThumbnails& s) {
   settings_ = s;
   next_thumbnail_ns_ = 0;
   return {};
+}
+
+void Telemetry::set_log_thumbnails(const SetThumbnails& s) {
+  std::lock_guard lock(mutex_);
+  log_settings_ = s;
+  next_log_thumbnail_ns_ = 0;
 }
 
 }  // namespace vireo::runtime

@@ -137,6 +137,7 @@ void TrackingLoop::on_frame(const sensor::Frame& frame) {
                                               frame.sequence, frame.stamp_ns);
       log_(why.empty() ? "--select: template taken at " + std::to_string(s.at_s) + " s"
                        : "--select: " + why);
+      if (config_.on_scripted) config_.on_scripted(s, frame, why);
     }
     process(frame, yaw, pan, tilt, reported);
   });

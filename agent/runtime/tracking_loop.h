@@ -47,6 +47,11 @@ struct TrackingLoopConfig {
   using Observe = std::function<void(const sensor::Frame&, const tracking::TrackResult&,
                                      const control::ServoTick&)>;
 
+  /// The --select selection applied (why = "") or refused (why = the reason) on `frame`. Called
+  /// on the loop's worker; for the flight log's event. Must not call back.
+  using Scripted = std::function<void(const ScriptedSelect&, const sensor::Frame& frame,
+                                      const std::string& why)>;
+
   bool lockstep = false;
   std::optional<std::filesystem::path> estimates_dir;
   std::optional<ScriptedSelect> select;  ///< --select (this camera's)
@@ -54,7 +59,8 @@ struct TrackingLoopConfig {
   /// The servoing's latency compensation where the source reports the platform's commands
   /// (control/servoing.h); off only to show what it buys (tests/closed_loop).
   bool latency_compensation = true;
-  Observe observe;  ///< optional
+  Observe observe;       ///< optional
+  Scripted on_scripted;  ///< optional
 };
 
 class TrackingLoop {

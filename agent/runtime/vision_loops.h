@@ -45,6 +45,9 @@ class VisionLoops {
   /// One event of the source to the loops that take it.
   void dispatch(const sensor::Event& e);
 
+  /// The --select selection's outcome (TrackingLoopConfig::on_scripted); set before open().
+  TrackingLoopConfig::Scripted on_scripted_select;
+
   /// The tracking loop, if the source has a tracking camera.
   std::shared_ptr<TrackingLoop> tracking() const;
   /// The loops' rates for AgentHealth: attitude and stereo as of the last dispatch (refreshed

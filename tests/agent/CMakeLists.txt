@@ -58,7 +58,7 @@ vireo_test(vireo-test-agent-tracking-accuracy SOURCES tracking_accuracy_test.cpp
 # The black box (issue 17): a flight's log, kill -9 and a full disk, on the real agent.
 vireo_test(vireo-test-agent-flight-log SOURCES flight_log_test.cpp
            DEPS vireo_agent_test_support vireo_test_support vireo::control vireo::flightlog
-                vireo::logjson vireo::recorder
+                vireo::logjson vireo::recorder opencv_core opencv_imgcodecs
            LABELS integration)
 target_compile_definitions(vireo-test-agent-flight-log
   PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers"

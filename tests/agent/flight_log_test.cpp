@@ -6,6 +6,8 @@
 
 #include <signal.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -233,6 +235,7 @@ TEST_F(FlightLogTest, AFlightIsLoggedWithItsCommandsControllersAndMetadata) {
   EXPECT_EQ(meta.at("source"), "sim");
   EXPECT_EQ(meta.at("scenario"), "manual");
   EXPECT_EQ(meta.at("key_id").size(), 16u);
+  EXPECT_EQ(meta.at("log_thumbnails"), "as streamed");
   std::string key_hex;
   for (std::uint8_t b : key_)
     key_hex += "0123456789abcdef"[b >> 4], key_hex += "0123456789abcdef"[b & 15];
@@ -253,6 +256,128 @@ TEST_F(FlightLogTest, AFlightIsLoggedWithItsCommandsControllersAndMetadata) {
   const auto health = decode<protocol::AgentHealth>(log.by_topic.at("/agent_health").back());
   EXPECT_GT(health.link.received, 10u);
   EXPECT_EQ(health.commands_applied, 3u);  // select, set_controller, release; not the refused one
+}
+
+// A /thumbnail message's picture, decoded by OpenCV from the CompressedImage's base64 data.
+cv::Mat thumbnail_image(const flightlog::Message& m) {
+  const auto j = logjson::Json::parse(m.data.begin(), m.data.end());
+  EXPECT_EQ(j.at("format"), "jpeg");
+  std::vector<std::uint8_t> jpeg;
+  EXPECT_TRUE(recorder::base64_decode(j.at("data").get<std::string>(), jpeg));
+  return cv::imdecode(jpeg, cv::IMREAD_UNCHANGED);
+}
+
+// --log-thumbnails 2:160: the log has its own thumbnails of the streamed camera, 2 per second of
+// wall time at 160 px, while the link still gets the default 10 per second at 320 px.
+TEST_F(FlightLogTest, TheLogHasItsOwnThumbnailRateAndSize) {
+  const fs::path file = dir_ / "thumbnails.mcap";
+  start({"--source", "sim", "--scenario", "manual", "--log", file.string(), "--log-thumbnails",
+         "2:160"});
+  ASSERT_TRUE(gs_->wait_connected(5s)) << agent_->stderr_text();
+  ASSERT_TRUE(agent_->wait_for_stderr("source sim:manual", 20s)) << agent_->stderr_text();
+  const std::int64_t from_ns = wall_ns();
+  std::this_thread::sleep_for(4s);
+  agent_->send_signal(SIGTERM);
+  ASSERT_EQ(agent_->wait_exit(10s), 0) << agent_->stderr_text();
+  const double run_s = static_cast<double>(wall_ns() - from_ns) / 1e9;
+
+  EXPECT_TRUE(test_support::McapCoreAccepts(file));
+  const Log log = read_log(file);
+  ASSERT_FALSE(log.error) << log.error->message;
+  EXPECT_EQ(log.metadata.at("vireo").at("log_thumbnails"), "2 Hz, 160 px, quality 70");
+  const auto& logged = log.by_topic.at("/thumbnail");
+  // The first is due at the first omni frame, then one each 0.5 s of wall time.
+  std::printf("%zu thumbnails in the log over %.2f s of wall time\n", logged.size(), run_s);
+  EXPECT_GE(static_cast<double>(logged.size()), 2 * run_s - 1.5);
+  EXPECT_LE(static_cast<double>(logged.size()), 2 * run_s + 1.5);
+  for (const auto& m : logged) {
+    const cv::Mat image = thumbnail_image(m);
+    ASSERT_FALSE(image.empty());
+    EXPECT_EQ(image.cols, 160);
+    EXPECT_EQ(image.rows, 120);  // cam_omni's 4:3
+    EXPECT_EQ(logjson::Json::parse(m.data.begin(), m.data.end()).at("frame_id"), "cam_omni");
+  }
+  // The link's stream as before: 10 per second of source (here wall) time, 320 px wide.
+  const auto streamed = gs_->thumbnails();
+  ASSERT_GT(streamed.size(), 20u);
+  std::int64_t first_ns = -1, last_ns = -1;
+  for (const auto& bytes : streamed) {
+    const auto t = protocol::decode_thumbnail(bytes);
+    ASSERT_TRUE(t.ok());
+    EXPECT_EQ(t->info.width, 320);
+    EXPECT_EQ(t->info.camera, "cam_omni");
+    if (first_ns < 0) first_ns = t->info.stamp_ns;
+    last_ns = t->info.stamp_ns;
+  }
+  const double stream_hz =
+      static_cast<double>(streamed.size() - 1) / (static_cast<double>(last_ns - first_ns) / 1e9);
+  std::printf("%zu thumbnails streamed, %.2f Hz\n", streamed.size(), stream_hz);
+  EXPECT_NEAR(stream_hz, 10.0, 1.0);
+}
+
+// --log-thumbnails 0: no thumbnails in the log; the link's are not logged either.
+TEST(FlightLogThumbnails, ZeroMeansNoThumbnailsInTheLog) {
+  TempDir dir;
+  const fs::path file = dir / "none.mcap";
+  const auto r = run_agent({"--source", "sim", "--scenario", "manual", "--no-link", "--duration",
+                            "2", "--log", file.string(), "--log-thumbnails", "0"},
+                           60s);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test_support::McapCoreAccepts(file));
+  const Log log = read_log(file);
+  ASSERT_FALSE(log.error) << log.error->message;
+  EXPECT_EQ(log.by_topic.count("/thumbnail"), 0u);
+  EXPECT_EQ(log.schema_of_topic.count("/thumbnail"), 0u);
+  EXPECT_GT(log.by_topic.at("/attitude_estimate").size(), 20u);  // the omni frames were there
+  EXPECT_EQ(log.metadata.at("vireo").at("log_thumbnails"), "none");
+}
+
+// --select logged like an operator's selection: one template_selected event with the box, on
+// the first frame 0.5 s after the first (lock-step, so every frame is tracked and logged).
+TEST(FlightLogSelect, AScriptedSelectionIsATemplateSelectedEvent) {
+  TempDir dir;
+  const fs::path file = dir / "select.mcap";
+  const auto r = run_agent(
+      {"--source", "sim", "--scenario", "hover-static-target", "--no-link", "--speed", "max",
+       "--duration", "2", "--select", "cam_track:301,220,36,36@0.5", "--log", file.string()},
+      120s);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test_support::McapCoreAccepts(file));
+  const Log log = read_log(file);
+  ASSERT_FALSE(log.error) << log.error->message;
+  const auto& states = log.by_topic.at("/tracking_state");
+  ASSERT_GT(states.size(), 30u);
+  const std::int64_t first_ns = decode<protocol::TrackingState>(states.front()).stamp_ns;
+  std::int64_t expected_ns = -1;
+  for (const auto& m : states) {
+    const std::int64_t stamp = decode<protocol::TrackingState>(m).stamp_ns;
+    if (stamp - first_ns >= 500'000'000) {
+      expected_ns = stamp;
+      break;
+    }
+  }
+  const auto selected = log.of_kind("template_selected");
+  ASSERT_EQ(selected.size(), 1u);
+  const LogEvent& e = *selected[0];
+  EXPECT_EQ(e.camera, "cam_track");
+  EXPECT_EQ(e.frame_stamp_ns, expected_ns);
+  std::printf("selected on the frame %.4f s after the first\n",
+              static_cast<double>(e.frame_stamp_ns - first_ns) / 1e9);
+  EXPECT_LT(e.frame_stamp_ns - first_ns, 500'000'000 + 1'000'000'000 / 30);
+  EXPECT_EQ(e.x_px, 301);
+  EXPECT_EQ(e.y_px, 220);
+  EXPECT_EQ(e.width_px, 36);
+  EXPECT_EQ(e.height_px, 36);
+  EXPECT_EQ(e.command_id, 0u);
+  EXPECT_EQ(e.result, "applied");
+  EXPECT_EQ(e.reason, "");
+  EXPECT_EQ(e.text, "scripted by --select");
+  EXPECT_EQ(log.of_kind("command").size(), 0u);
+  // From that frame on the target is tracked.
+  for (const auto& m : states) {
+    const auto ts = decode<protocol::TrackingState>(m);
+    EXPECT_EQ(ts.state != 0, ts.stamp_ns >= expected_ns) << ts.stamp_ns;
+  }
 }
 
 // kill -9 at a random moment, several times: the file opens and every channel's messages run

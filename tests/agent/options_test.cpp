@@ -211,3 +211,75 @@ TEST(FlightLogOptions, LogFileAndNoLog) {
 }
 
 }  // namespace
+
+namespace {
+
+using vireo::runtime::describe;
+
+// --log-thumbnails: the log's own thumbnails, RATE_HZ[:WIDTH_PX[:QUALITY]].
+TEST(FlightLogOptions, LogThumbnailsDefaultToTheStreamed) {
+  const ParseOutcome out = parse({"--no-link"});
+  ASSERT_TRUE(out.options) << out.text;
+  EXPECT_FALSE(out.options->log_thumbnails.has_value());
+  EXPECT_EQ(describe(out.options->log_thumbnails), "as streamed");
+}
+
+TEST(FlightLogOptions, LogThumbnailsTakeRateWidthAndQuality) {
+  struct Case {
+    const char* text;
+    double rate_hz;
+    int max_width, quality;
+    const char* described;
+  };
+  for (const Case& c : {Case{"2", 2, 320, 70, "2 Hz, 320 px, quality 70"},
+                        Case{"5:640", 5, 640, 70, "5 Hz, 640 px, quality 70"},
+                        Case{"10:320:80", 10, 320, 80, "10 Hz, 320 px, quality 80"},
+                        Case{"0.5:16:1", 0.5, 16, 1, "0.5 Hz, 16 px, quality 1"},
+                        Case{"30:4096:100", 30, 4096, 100, "30 Hz, 4096 px, quality 100"},
+                        Case{"0", 0, 320, 70, "none"}}) {
+    SCOPED_TRACE(c.text);
+    const ParseOutcome out = parse({"--no-link", "--log-thumbnails", c.text});
+    ASSERT_TRUE(out.options) << out.text;
+    ASSERT_TRUE(out.options->log_thumbnails.has_value());
+    const auto& t = *out.options->log_thumbnails;
+    EXPECT_EQ(t.rate_hz, c.rate_hz);
+    EXPECT_EQ(t.max_width, c.max_width);
+    EXPECT_EQ(t.quality, c.quality);
+    EXPECT_EQ(describe(t), c.described);
+  }
+}
+
+TEST(FlightLogOptions, BadLogThumbnailsSayWhatIsWrong) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"", "'': RATE_HZ '' is not a number"},
+      {"fast", "'fast': RATE_HZ 'fast' is not a number"},
+      {"nan", "'nan': RATE_HZ 'nan' is not a finite number"},
+      {"31", "'31': RATE_HZ '31' is outside 0..30"},
+      {"-1", "'-1': RATE_HZ '-1' is outside 0..30"},
+      {"5:15", "'5:15': WIDTH_PX '15' is outside 16..4096"},
+      {"5:4097", "'5:4097': WIDTH_PX '4097' is outside 16..4096"},
+      {"5:wide", "'5:wide': WIDTH_PX 'wide' is not an integer"},
+      {"5:", "'5:': WIDTH_PX '' is not an integer"},
+      {"5:640:0", "'5:640:0': QUALITY '0' is outside 1..100"},
+      {"5:640:101", "'5:640:101': QUALITY '101' is outside 1..100"},
+      {"5:640:8.5", "'5:640:8.5': QUALITY '8.5' is not an integer"},
+      {"1:2:3:4", "'1:2:3:4' is not RATE_HZ[:WIDTH_PX[:QUALITY]]"},
+  };
+  for (const auto& [bad, why] : cases) {
+    SCOPED_TRACE(bad);
+    const ParseOutcome out = parse({"--no-link", "--log-thumbnails", bad});
+    EXPECT_FALSE(out.options.has_value());
+    EXPECT_EQ(out.exit_code, 2);
+    EXPECT_EQ(out.text, std::string("vireo-agent: --log-thumbnails: ") + why + " (see --help)\n");
+  }
+}
+
+TEST(FlightLogOptions, HelpListsTheLogOptions) {
+  const ParseOutcome out = parse({"--help"});
+  for (const char* option : {"--log", "--log-dir", "--no-log", "--log-thumbnails",
+                             "RATE_HZ[:WIDTH_PX[:QUALITY]]", "--select"}) {
+    EXPECT_NE(out.text.find(option), std::string::npos) << option;
+  }
+}
+
+}  // namespace
