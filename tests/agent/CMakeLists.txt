@@ -72,3 +72,11 @@ vireo_test(vireo-test-agent-probation SOURCES probation_test.cpp
            LABELS integration)
 target_compile_definitions(vireo-test-agent-probation
   PRIVATE VIREO_CONTROLLERS_DIR="${PROJECT_SOURCE_DIR}/resources/controllers")
+
+# Issue 17: the agent's default, dated logs (a sim flight and --source none, $VIREO_LOG_DIR at a
+# fresh folder) pass @mcap/core and vireo-log check.
+vireo_test(vireo-test-agent-every-log SOURCES every_log_test.cpp
+           DEPS vireo_agent_test_support vireo_test_support LABELS integration)
+target_compile_definitions(vireo-test-agent-every-log
+  PRIVATE VIREO_LOG_PATH="$<TARGET_FILE:vireo-log>")
+add_dependencies(vireo-test-agent-every-log vireo-log)
