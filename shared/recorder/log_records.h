@@ -28,7 +28,7 @@ inline constexpr std::array<std::string_view, 17> kEventKinds = {
     "source_opened",         // text: the source and its cameras
     "source_failed",         // reason: why the source stopped or could not open
     "source_ended",          // the dataset or scenario ran out
-    "template_selected",     // camera, frame_stamp_ns, the box
+    "template_selected",     // camera, frame_stamp_ns, the box (command_id 0: --select)
     "template_released",     // (the command fields)
     "command",               // command_id, command, result, reason
     "controller_installed",  // slot, version, sha256, attachment (the whole file)
