@@ -36,6 +36,20 @@ Agent::Agent(AgentOptions options, std::optional<Key> key, SourceDecorator decor
                                      const std::string& why) {
     if (flight_log_) flight_log_->scripted_select(s, f.stamp_ns, why);
   };
+  // Probation watches each controller tick on the tracking worker itself (probation_watch.h).
+  loops_.on_tracking_tick = [this](const sensor::Frame&, const tracking::TrackResult& r,
+                                   const control::ServoTick& t) {
+    ProbationWatch::Tick tick;
+    tick.target = static_cast<control::TargetState>(r.state == tracking::TrackState::tracking   ? 1
+                                                    : r.state == tracking::TrackState::coasting ? 2
+                                                    : r.state == tracking::TrackState::lost     ? 3
+                                                                                            : 0);
+    tick.err_u_px = t.err_u_px;
+    tick.err_v_px = t.err_v_px;
+    tick.bearing_u_px = t.bearing_u_px;
+    tick.heading_engaged = t.heading_engaged;
+    if (probation_) probation_->on_tick(tick, steady_now_ns());
+  };
 }
 
 Agent::~Agent() = default;
@@ -311,7 +325,6 @@ void Agent::publish(Message m) {
 }
 
 void Agent::deliver(const Message& m) {
-  if (const auto* t = std::get_if<TrackingState>(&m)) probation_->on_tracking(*t, steady_now_ns());
   if (flight_log_) flight_log_->message(m);
   if (link_) link_->broadcast(m);
 }
@@ -333,7 +346,10 @@ void Agent::deliver_health(AgentHealth h) {
 }
 
 void Agent::on_probation(const ProbationStatus& s, bool rolled_back) {
-  if (link_) link_->broadcast(s);
+  // From the tracking worker or the I/O thread: the link is the I/O thread's.
+  boost::asio::post(io_, [this, s] {
+    if (link_) link_->broadcast(s);
+  });
   if (!flight_log_) return;
   flight_log_->message(s);
   static constexpr const char* kResult[] = {"", "on_probation", "kept", "rolled_back", "ended"};

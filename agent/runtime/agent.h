@@ -104,7 +104,7 @@ class Agent {
   std::int64_t start_ns_ = 0;
   std::unique_ptr<control::ControllerSet> controllers_;
   std::unique_ptr<FlightLog> flight_log_;      ///< null with --no-log; outlives the threads below
-  std::unique_ptr<ProbationWatch> probation_;  ///< I/O thread, after the controllers load
+  std::unique_ptr<ProbationWatch> probation_;  ///< made after the controllers load
   std::string log_problem_;                    ///< why there is no log although one was asked for
   bool warned_log_stopped_ = false;            ///< I/O thread
   std::map<std::string, bool> peer_alive_;     ///< I/O thread

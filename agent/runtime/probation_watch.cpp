@@ -12,8 +12,8 @@ namespace {
 
 constexpr std::uint8_t kOnProbation = 1, kKept = 2, kRolledBack = 3, kEndedByOperator = 4;
 
-// The slot's error input in a TrackingState, or NaN when the slot is not acting on the target.
-double error_of(const std::string& slot, const protocol::TrackingState& t) {
+// The slot's error input in a tick, or NaN when the slot is not acting on the target.
+double error_of(const std::string& slot, const ProbationWatch::Tick& t) {
   if (slot == "pan") return t.err_u_px;
   if (slot == "tilt") return t.err_v_px;
   // The heading controller acts only while engaged; its error input is the target's bearing.
@@ -55,6 +55,7 @@ control::ProbationLimits ProbationWatch::limits_of(const SetController& c) {
 }
 
 std::uint64_t ProbationWatch::fallback_for(const std::string& slot, std::uint64_t running) const {
+  std::lock_guard lock(mutex_);
   auto it = by_slot_.find(slot);
   if (it != by_slot_.end() && it->second.ended_ns < 0 && it->second.version == running) {
     return it->second.fallback;
@@ -64,6 +65,7 @@ std::uint64_t ProbationWatch::fallback_for(const std::string& slot, std::uint64_
 
 void ProbationWatch::start(const std::string& slot, std::uint64_t version, std::uint64_t fallback,
                            const control::ProbationLimits& limits, std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
   if (auto it = by_slot_.find(slot); it != by_slot_.end() && it->second.ended_ns < 0) {
     end(it->second, kEndedByOperator, "replaced by version " + std::to_string(version), now_ns);
     report_(it->second.status, false);
@@ -85,21 +87,24 @@ void ProbationWatch::start(const std::string& slot, std::uint64_t version, std::
 }
 
 void ProbationWatch::operator_rollback(const std::string& slot, std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
   auto it = by_slot_.find(slot);
   if (it == by_slot_.end() || it->second.ended_ns >= 0) return;
   end(it->second, kEndedByOperator, "the operator rolled back", now_ns);
   report_(it->second.status, false);
 }
 
-void ProbationWatch::on_tracking(const protocol::TrackingState& t, std::int64_t now_ns) {
+void ProbationWatch::on_tick(const Tick& t, std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
   for (auto& [slot, r] : by_slot_) {
     if (r.ended_ns >= 0) continue;
-    r.probation.observe_tick(now_ns, static_cast<control::TargetState>(t.state), error_of(slot, t));
+    r.probation.observe_tick(now_ns, t.target, error_of(slot, t));
     settle(slot, r, now_ns);
   }
 }
 
 void ProbationWatch::on_link(bool alive, std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
   for (auto& [slot, r] : by_slot_) {
     if (r.ended_ns >= 0) continue;
     r.probation.observe_link(now_ns, alive);
@@ -108,6 +113,7 @@ void ProbationWatch::on_link(bool alive, std::int64_t now_ns) {
 }
 
 std::vector<ProbationStatus> ProbationWatch::tick(std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
   std::vector<ProbationStatus> out;
   for (auto& [slot, r] : by_slot_) {
     if (r.ended_ns < 0) {

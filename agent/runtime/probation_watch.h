@@ -8,12 +8,16 @@
 /// applied while another is on probation replaces it, and keeps the older fallback, so a rollback
 /// never lands on a version that was never kept.
 ///
-/// Threads: everything on the agent's I/O thread (commands, telemetry and health all pass there).
+/// Threads: on_tick() on the tracking loop's worker, right after each controller tick, so a
+/// runaway version is rolled back before the next frame whatever the I/O thread's backlog;
+/// everything else on the I/O thread (commands, health). A mutex serialises the two; the reports
+/// come from either thread.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,7 +54,13 @@ class ProbationWatch {
   /// The operator rolled `slot` back by hand: its probation, if any, ends.
   void operator_rollback(const std::string& slot, std::int64_t now_ns);
 
-  void on_tracking(const protocol::TrackingState& t, std::int64_t now_ns);
+  /// One controller tick: the target's state and the slots' error inputs.
+  struct Tick {
+    control::TargetState target = control::TargetState::idle;
+    double err_u_px = 0, err_v_px = 0, bearing_u_px = 0;
+    bool heading_engaged = false;
+  };
+  void on_tick(const Tick& t, std::int64_t now_ns);
   /// Whether any ground station is heard now.
   void on_link(bool alive, std::int64_t now_ns);
   /// Decides windows that have passed; returns what to send with this health: every probation
@@ -72,6 +82,7 @@ class ProbationWatch {
   control::ControllerSet& controllers_;
   Report report_;
   Log log_;
+  mutable std::mutex mutex_;  ///< guards by_slot_
   std::map<std::string, Running> by_slot_;
 };
 

@@ -55,6 +55,7 @@ std::string VisionLoops::open(sensor::FrameSource& source,
     tc.select = select_;
     tc.heading_control = heading_control_;
     tc.on_scripted = on_scripted_select;
+    tc.observe = on_tracking_tick;
     auto loop = TrackingLoop::create(
         cameras[static_cast<std::size_t>(k)], controllers, source.actuators(), tc,
         [this](const protocol::TrackingState& m) { publish_(m); },

@@ -47,6 +47,9 @@ class VisionLoops {
 
   /// The --select selection's outcome (TrackingLoopConfig::on_scripted); set before open().
   TrackingLoopConfig::Scripted on_scripted_select;
+  /// Each tracking frame's tracker answer and controller tick (TrackingLoopConfig::observe), on
+  /// the tracking worker; set before open().
+  TrackingLoopConfig::Observe on_tracking_tick;
 
   /// The tracking loop, if the source has a tracking camera.
   std::shared_ptr<TrackingLoop> tracking() const;
