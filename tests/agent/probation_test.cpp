@@ -174,7 +174,7 @@ TEST_F(Probation, OutOfRangeLimitsAreRefusedAndNothingChanges) {
   r = set_controller("pan", v2, 5, -1);
   EXPECT_EQ(r->reason, "set_controller: max_error_rms_px -1.000000 is not >= 0");
   auto h = gs_->wait_health(
-      link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
+      link::steady_now_ns(), [](const auto&) { return true; }, 3s);
   ASSERT_TRUE(h.has_value());
   EXPECT_EQ(running(*h, "pan"), 1u);
 }
@@ -195,7 +195,7 @@ TEST_F(Probation, AGoodChangeIsKeptAndASignFlipIsRolledBackWithinItsWindow) {
   EXPECT_LT(kept->error_rms_px, 120);
   EXPECT_EQ(kept->reason.rfind("kept after 3.0 s, error RMS ", 0), 0u) << kept->reason;
   auto h = gs_->wait_health(
-      link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
+      link::steady_now_ns(), [](const auto&) { return true; }, 3s);
   EXPECT_EQ(running(*h, "pan"), 2u);
   const std::uint64_t after_keep = gs_->tracking_states().back().frame_sequence;
   ASSERT_TRUE(gs_->wait_tracking_state(
@@ -216,7 +216,7 @@ TEST_F(Probation, AGoodChangeIsKeptAndASignFlipIsRolledBackWithinItsWindow) {
       agent_->wait_for_stderr("controller pan: version 3 rolled back to 2 on probation: ", 1s))
       << agent_->stderr_text();
   h = gs_->wait_health(
-      link::steady_now_ns(), [](const auto& h) { return true; }, 3s);
+      link::steady_now_ns(), [](const auto&) { return true; }, 3s);
   EXPECT_EQ(running(*h, "pan"), 2u);
   // The target is kept or re-acquired: tracked again within 5 s of the rollback.
   const std::uint64_t at_rollback = gs_->tracking_states().back().frame_sequence;

@@ -69,8 +69,9 @@ void BM_FlightLogOneFlightMinute(benchmark::State& state) {
   double cpu_pct = 0, p999_us = 0, max_us = 0, dropped = 0, bytes = 0;
   int run = 0;
   for (auto _ : state) {
-    auto log = runtime::FlightLog::open(dir / ("run" + std::to_string(run++) + ".mcap"),
-                                        {"bench", "bench", "sim", "manual", 1, "00"});
+    auto log =
+        runtime::FlightLog::open(dir / ("run" + std::to_string(run++) + ".mcap"),
+                                 {"bench", "bench", "sim", "manual", 1, "00", "as streamed"});
     if (!log) {
       state.SkipWithError(log.error().c_str());
       return;
