@@ -26,7 +26,7 @@ namespace vireo::control {
 struct ProbationLimits {
   double window_s = 10;           ///< 0 = no probation: kept at once
   double max_error_rms_px = 120;  ///< 0 = no RMS limit
-  double max_error_px = 100;      ///< 0 = no peak limit
+  double max_error_px = 80;       ///< 0 = no peak limit
   bool on_target_lost = true;
   bool on_link_lost = true;
 };

@@ -33,7 +33,7 @@ namespace vireo::gstuning {
 struct ProbationOptions {
   double window_s = 10;
   double max_error_rms_px = 120;
-  double max_error_px = 100;
+  double max_error_px = 80;
   bool on_target_lost = true;
   bool on_link_lost = true;
 };

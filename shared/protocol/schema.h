@@ -303,7 +303,7 @@ struct SetController {
   std::vector<std::uint8_t> sha256;
   float probation_s = 10;
   float max_error_rms_px = 120;
-  float max_error_px = 100;
+  float max_error_px = 80;
   std::uint8_t probation_flags = kRollbackOnTargetLost | kRollbackOnLinkLost;
 
   template <class V>

@@ -14,7 +14,6 @@
 #include "control/controller_set.h"
 #include "protocol/codec.h"
 #include "protocol/controller_file.h"
-#include "protocol/thumbnail.h"
 
 namespace vireo::testing {
 namespace {
@@ -62,8 +61,10 @@ std::uint64_t running(const protocol::AgentHealth& h, const std::string& slot) {
 
 class Probation : public LiveAgent {
  protected:
-  void start_sim(const std::string& scenario) {
-    start({"--source", "sim", "--scenario", scenario, "--no-log"});
+  void start_sim(const std::string& scenario, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"--source", "sim", "--scenario", scenario, "--no-log"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    start(args);
     ASSERT_TRUE(gs_->wait_connected(5s)) << agent_->stderr_text();
     ASSERT_TRUE(gs_->wait_health(
         0, [](const auto& h) { return !h.cameras.empty(); }, 10s));
@@ -100,31 +101,6 @@ class Probation : public LiveAgent {
       if (f.ok()) out.push_back(std::move(*f));
     }
     return out;
-  }
-  // Selects the mark at the centre of the tracking camera and waits until it is tracked.
-  void select_mark() {
-    ASSERT_TRUE(gs_->wait_tracking_state([](const auto&) { return true; }, 5s));
-    ASSERT_EQ(
-        gs_->command(CommandKind::set_thumbnails,
-                     protocol::encode_struct(protocol::SetThumbnails{"cam_track", 320, 70, 10}), 3s)
-            ->status,
-        Status::applied);
-    std::optional<protocol::Thumbnail> seen;
-    for (int k = 0; k < 250 && !seen; ++k) {
-      std::this_thread::sleep_for(20ms);
-      for (const auto& bytes : gs_->thumbnails()) {
-        auto t = protocol::decode_thumbnail(bytes);
-        if (t.ok() && t->info.camera == "cam_track") seen = *t;
-      }
-    }
-    ASSERT_TRUE(seen.has_value());
-    const protocol::SelectTemplate sel{
-        "cam_track", seen->info.frame_sequence, seen->info.stamp_ns, 301, 220, 36, 36};
-    auto r = gs_->command(CommandKind::select_template, protocol::encode_struct(sel), 3s);
-    ASSERT_TRUE(r.has_value());
-    ASSERT_EQ(r->status, Status::applied) << r->reason;
-    ASSERT_TRUE(gs_->wait_tracking_state(
-        [&](const auto& s) { return s.state == 1 && s.frame_sequence > sel.frame_sequence; }, 3s));
   }
 };
 
@@ -180,8 +156,12 @@ TEST_F(Probation, OutOfRangeLimitsAreRefusedAndNothingChanges) {
 }
 
 TEST_F(Probation, AGoodChangeIsKeptAndASignFlipIsRolledBackWithinItsWindow) {
-  start_sim("hover-static-target");
-  select_mark();
+  // Lock-step (--speed max): every frame is tracked and ticked in turn, so whether the target
+  // survives the runaway depends on the agent's probation alone, not on how loaded the machine
+  // is (in real time a starved loop drops frames and the target moves further between ticks).
+  start_sim("hover-static-target", {"--speed", "max", "--select", "cam_track:301,220,36,36@0.5"});
+  ASSERT_TRUE(gs_->wait_tracking_state([](const auto& s) { return s.state == 1; }, 10s))
+      << agent_->stderr_text();
 
   // A wider output sector, on a 3 s probation: kept, and tracking goes on.
   const std::string v2 = pan_version(2, [](auto& j) { j["outputs"][0]["layout"]["sector"] = 0.4; });

@@ -76,11 +76,11 @@ TEST(Probation, ARunawayIsCaughtByThePeakLimitOnTwoTicksInARow) {
     t_ms += 33;
   }
   ASSERT_TRUE(decided_at.has_value());
-  EXPECT_EQ(*decided_at, 152.3);  // 117.5 is the first tick above 100 px, 152.3 the second
+  EXPECT_EQ(*decided_at, 117.5);  // 83.6 is the first tick above 80 px, 117.5 the second
   EXPECT_FALSE(p.verdict(t_ms * kMs)->keep);
   // The RMS so far (~42 px) was far from its 120 px bound: only the peak limit saw it in time.
   EXPECT_LT(p.verdict(t_ms * kMs)->error_rms_px, 60);
-  EXPECT_EQ(p.verdict(t_ms * kMs)->reason.rfind("error 152.3 px above the peak limit 100.0 px", 0),
+  EXPECT_EQ(p.verdict(t_ms * kMs)->reason.rfind("error 117.5 px above the peak limit 80.0 px", 0),
             0u)
       << p.verdict(t_ms * kMs)->reason;
 

@@ -196,7 +196,7 @@ TEST(TunerPage, ApplySendsTheWholeFileOnProbationAndARejectionShowsTheAgentsWord
   EXPECT_EQ(params.slot, "pan");
   EXPECT_FLOAT_EQ(params.probation_s, 10);
   EXPECT_FLOAT_EQ(params.max_error_rms_px, 120);
-  EXPECT_FLOAT_EQ(params.max_error_px, 100);
+  EXPECT_FLOAT_EQ(params.max_error_px, 80);
   EXPECT_EQ(params.probation_flags, 3);
   EXPECT_EQ(fed.page.applyLabel()->text(), QStringLiteral("v2: sending..."));
 
